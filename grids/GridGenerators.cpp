@@ -1,0 +1,111 @@
+#include "grids/GridGenerators.hpp"
+
+#include "core/Error.hpp"
+#include "grids/CartesianBox.hpp"
+#include "grids/CircleOGrid.hpp"
+#include "grids/SphereOGrid.hpp"
+
+namespace oversea {
+namespace {
+
+// Options that generators cannot check themselves with file positions are
+// range-checked here; the generators still validate relations between options.
+
+AxisStretching read_stretching(const CaseSection& s) {
+  AxisStretching a;
+  const std::string kind = s.choice("kind", {"uniform", "geometric", "both-ends"});
+  if (kind == "geometric") {
+    a.kind = AxisSpacing::geometric;
+    a.growth_ratio = s.required<double>("growth_ratio", Range::positive());
+  } else if (kind == "both-ends") {
+    a.kind = AxisSpacing::both_ends;
+    a.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  }
+  s.finish();
+  return a;
+}
+
+GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name) {
+  CartesianBoxOptions o;
+  const Vec3 lo = s.required<Vec3>("min");
+  const Vec3 hi = s.required<Vec3>("max");
+  const std::vector<int> cells = s.required<std::vector<int>>("cells", Range::at_least(1));
+  if (cells.size() != 3) {
+    throw InputError(s.where("cells") + ": " + s.path() +
+                     ".cells: expected 3 cell counts [nx, ny, nz], got " +
+                     std::to_string(cells.size()));
+  }
+  for (int d = 0; d < 3; ++d) {
+    if (!(hi[d] > lo[d])) {
+      throw InputError(s.where("max") + ": " + s.path() +
+                       ".max: must exceed min in every direction");
+    }
+  }
+  o.x_min = lo.x(), o.y_min = lo.y(), o.z_min = lo.z();
+  o.x_max = hi.x(), o.y_max = hi.y(), o.z_max = hi.z();
+  o.nx = cells[0], o.ny = cells[1], o.nz = cells[2];
+  o.two_d = s.optional<bool>("two_d", false);
+  if (auto st = s.optional_section("stretching")) {
+    if (auto x = st->optional_section("x"))
+      o.x_spacing = read_stretching(*x);
+    if (auto y = st->optional_section("y"))
+      o.y_spacing = read_stretching(*y);
+    if (auto z = st->optional_section("z"))
+      o.z_spacing = read_stretching(*z);
+    st->finish();
+  }
+  s.finish();
+  return make_cartesian_box(o, name);
+}
+
+GeneratedGrid circle_o_grid(const CaseSection& s, const std::string& name) {
+  CircleOGridOptions o;
+  o.radius = s.required<double>("radius", Range::positive());
+  o.outer_radius = s.required<double>("outer_radius", Range::positive());
+  o.n_around = s.required<int>("n_around", Range::at_least(4));
+  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
+  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  o.thickness = s.optional<double>("thickness", o.thickness, Range::positive());
+  o.n_z = s.optional<int>("n_z", 1, Range::at_least(1));
+  s.finish();
+  return make_circle_o_grid(o, name);
+}
+
+GeneratedGrid sphere_o_grid(const CaseSection& s, const std::string& name) {
+  SphereOGridOptions o;
+  o.radius = s.required<double>("radius", Range::positive());
+  o.outer_radius = s.required<double>("outer_radius", Range::positive());
+  o.n_per_edge = s.required<int>("n_per_edge", Range::at_least(1));
+  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
+  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  s.finish();
+  return make_sphere_o_grid(o, name);
+}
+
+}  // namespace
+
+std::vector<GridGeneratorEntry> grid_generators() {
+  return {
+      {"cartesian-box", "box of hexahedra with per-direction stretching; 2-D when two_d",
+       cartesian_box},
+      {"circle-o-grid", "O-grid about a circle (2-D) or a cylinder (extruded)", circle_o_grid},
+      {"sphere-o-grid", "cubed-sphere O-grid about a sphere (no pole)", sphere_o_grid},
+  };
+}
+
+GeneratedGrid generate_grid(const CaseSection& generator, const std::string& grid_name) {
+  const auto entries = grid_generators();
+  std::vector<std::string> names;
+  for (const auto& e : entries)
+    names.push_back(e.name);
+  const std::string type = generator.choice("type", names);
+  for (const auto& e : entries) {
+    if (e.name == type)
+      return e.generate(generator, grid_name);
+  }
+  throw std::logic_error("generate_grid: registry lost '" + type + "'");
+}
+
+}  // namespace oversea

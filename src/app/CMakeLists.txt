@@ -1,0 +1,5 @@
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(oversea ${app_sources})
+target_link_libraries(oversea PRIVATE oversea_sim oversea_warnings)
+set_target_properties(oversea PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+target_include_directories(oversea PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -1,0 +1,71 @@
+// The `oversea` command: parses the command line, runs the sub-command, and
+// turns every oversea::Error into its message and exit status (DESIGN.md).
+#include <mpi.h>
+
+#include <cstdlib>
+#include <exception>
+#include <iostream>
+
+#include "app/CommandLine.hpp"
+#include "core/Communicator.hpp"
+#include "core/Error.hpp"
+#include "core/Log.hpp"
+#include "sim/BuildInfo.hpp"
+
+namespace {
+
+int dispatch(const oversea::CommandLine& cl, const oversea::Communicator& comm, oversea::Log& log) {
+  using namespace oversea;
+  if (cl.command == "help") {
+    if (comm.rank() == 0)
+      std::cout << usage_text();
+    return 0;
+  }
+  if (cl.command == "version") {
+    if (comm.rank() == 0) {
+      std::cout << "oversea " << oversea_version() << '\n';
+      for (const auto& [name, version] : library_versions())
+        std::cout << "  " << name << ' ' << version << '\n';
+    }
+    return 0;
+  }
+  if (cl.command == "run")
+    return run_command(cl.arguments, comm, log);
+  if (cl.command == "mesh")
+    return mesh_command(cl.arguments, comm, log);
+  if (cl.command == "check")
+    return check_command(cl.arguments, comm, log);
+  return demo_command(cl.arguments, comm, log);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  // Fast singleton start-up when not launched by mpirun (TOOLCHAIN.md).
+  setenv("OMPI_MCA_pml", "ob1", 0);
+  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+  oversea::MpiSession mpi(&argc, &argv);
+  const oversea::Communicator comm;
+  oversea::Log log(std::cout, comm.rank() == 0);
+  int status = 0;
+  try {
+    const auto cl = oversea::parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
+    status = dispatch(cl, comm, log);
+  } catch (const oversea::Error& e) {
+    // Every rank reads the same input, so input errors are identical on all
+    // ranks and rank 0 speaks for them; other failures may be rank-local.
+    if (comm.rank() == 0 || e.status() != oversea::ExitStatus::bad_input) {
+      std::cerr << "oversea: error: " << e.what() << '\n';
+    }
+    status = static_cast<int>(e.status());
+  } catch (const std::exception& e) {
+    std::cerr << "oversea: internal error: " << e.what() << '\n';
+    status = static_cast<int>(oversea::ExitStatus::internal);
+  }
+  if (status != 0 && comm.size() > 1) {
+    // Another rank may be waiting in a collective: end them all with our status.
+    std::cerr.flush();
+    MPI_Abort(comm.raw(), status);
+  }
+  return status;
+}

@@ -1,0 +1,172 @@
+#include "sim/Commands.hpp"
+
+#include <chrono>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/AtomicFile.hpp"
+#include "core/CaseFile.hpp"
+#include "core/Error.hpp"
+#include "sim/BuildInfo.hpp"
+#include "sim/ComponentGrid.hpp"
+#include "sim/DemoCase.hpp"
+#include "sim/MeshStage.hpp"
+#include "sim/OutputDirectory.hpp"
+
+namespace oversea {
+namespace {
+
+enum class Mode { mesh, run, check, demo };
+
+const char* mode_name(Mode m) {
+  switch (m) {
+    case Mode::mesh:
+      return "mesh";
+    case Mode::run:
+      return "run";
+    case Mode::check:
+      return "check";
+    case Mode::demo:
+      return "demo";
+  }
+  return "?";
+}
+
+// Top-level keys of a case in this version, read into this small struct.
+struct CaseHeader {
+  std::string name;
+  std::string description;
+  bool write_vtk = true;
+};
+
+CaseHeader read_header(const CaseSection& root, const std::string& fallback_name) {
+  CaseHeader h;
+  h.name = root.optional<std::string>("name", fallback_name);
+  h.description = root.optional<std::string>("description", "");
+  if (auto output = root.optional_section("output")) {
+    h.write_vtk = output->optional<bool>("vtk", true);
+    output->finish();
+  }
+  return h;
+}
+
+void log_banner(Log& log, const Communicator& comm, Mode mode, const std::string& case_label) {
+  std::ostringstream libs;
+  for (const auto& [name, version] : library_versions())
+    libs << name << ' ' << version << "; ";
+  log.info("oversea " + oversea_version() + " " + mode_name(mode) + " " + case_label + " on " +
+           std::to_string(comm.size()) + " rank(s)");
+  log.info("built with " + libs.str());
+}
+
+int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
+            const std::string& fallback_name, const CommandArguments& args,
+            const Communicator& comm, Log& log) {
+  const auto start = std::chrono::steady_clock::now();
+  const CaseSection root = doc.root();
+  const CaseHeader header = read_header(root, fallback_name);
+  std::vector<ComponentGrid> grids = read_component_grids(root);
+  root.finish();
+
+  std::int64_t cells_total = 0;
+  for (const auto& g : grids)
+    cells_total += g.topology.n_cells();
+
+  if (mode == Mode::check) {
+    log.info("case " + case_label + " is valid: " + std::to_string(grids.size()) + " grid(s), " +
+             std::to_string(cells_total) + " cells");
+    return 0;
+  }
+
+  const std::filesystem::path out_path =
+      args.out ? *args.out : std::filesystem::path("out") / header.name;
+  const OutputDirectory out(out_path, comm.rank() == 0);
+  comm.barrier();
+  if (comm.rank() == 0) {
+    log.open_file(out.log());
+    write_file_atomically(out.effective_case(), doc.dump());
+  }
+  log_banner(log, comm, mode, case_label);
+  log.info("case '" + header.name + "'" +
+           (header.description.empty() ? "" : ": " + header.description));
+  log.info("output directory " + out.root().string());
+
+  Json summary = Json::object();
+  summary["oversea_version"] = oversea_version();
+  summary["command"] = mode_name(mode);
+  summary["case"] = header.name;
+  summary["case_file"] = case_label;
+  summary["ranks"] = comm.size();
+  summary["status"] = "running";
+  try {
+    Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log);
+    summary["cells_total"] = static_cast<long long>(cells_total);
+    summary["grids"] = grid_json;
+    if (mode != Mode::mesh) {
+      // The flow solver arrives with the next issue; say so rather than pretend.
+      summary["solver"] = "none: this version builds and writes the grids only";
+      log.warn(
+          "no flow solver in this version: the grids were built and written, nothing was solved");
+    }
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary["wall_time_s"] = comm.max(wall);
+    summary["status"] = "ok";
+    log.info("total " + std::to_string(cells_total) + " cells in " + std::to_string(grids.size()) +
+             " grid(s); wall time " + std::to_string(comm.max(wall)) + " s");
+    if (comm.rank() == 0)
+      out.write_summary(summary);
+  } catch (const Error& e) {
+    summary["status"] = "failed";
+    summary["error"] = e.what();
+    summary["exit_status"] = static_cast<int>(e.status());
+    if (comm.rank() == 0)
+      out.write_summary(summary);
+    throw;
+  }
+
+  if (mode == Mode::demo && comm.rank() == 0) {
+    // Plots come from the post-processing scripts (Python, matplotlib + vtk);
+    // a machine without them still gets the VTK files and the summary.
+    const std::string command = OVERSEA_PYTHON " \"" OVERSEA_POST_DIR "/plot_mesh_quality.py\" \"" +
+                                out.root().string() + "\"";
+    if (std::system(command.c_str()) != 0) {
+      log.warn("plotting failed (" + command + "); the VTK files and summary.json are complete");
+    } else {
+      log.info("plots written to " + (out.root() / "plots").string());
+    }
+  }
+  return 0;
+}
+
+int case_command(Mode mode, const CommandArguments& args, const Communicator& comm, Log& log) {
+  const CaseDocument doc = CaseDocument::load(args.case_file, args.overrides);
+  return execute(mode, doc, args.case_file.string(), args.case_file.stem().string(), args, comm,
+                 log);
+}
+
+}  // namespace
+
+int mesh_command(const CommandArguments& args, const Communicator& comm, Log& log) {
+  return case_command(Mode::mesh, args, comm, log);
+}
+
+int run_command(const CommandArguments& args, const Communicator& comm, Log& log) {
+  return case_command(Mode::run, args, comm, log);
+}
+
+int check_command(const CommandArguments& args, const Communicator& comm, Log& log) {
+  return case_command(Mode::check, args, comm, log);
+}
+
+int demo_command(const CommandArguments& args, const Communicator& comm, Log& log) {
+  const CaseDocument doc =
+      CaseDocument::parse(demo_case_text(), "<built-in demo case>", args.overrides);
+  return execute(Mode::demo, doc, "<built-in demo case>", "demo", args, comm, log);
+}
+
+std::string demo_case_text() {
+  return k_demo_case_yaml;
+}
+
+}  // namespace oversea

@@ -1,0 +1,38 @@
+#pragma once
+// A component grid as a case describes it: the generated mesh in its own
+// reference frame, its placement (rigid transform), its body surface and the
+// boundary type of each patch.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/CaseSection.hpp"
+#include "mesh/MeshGeometry.hpp"
+#include "mesh/RigidTransform.hpp"
+#include "mesh/SurfaceMesh.hpp"
+
+namespace oversea {
+
+/// Boundary types a patch can be given. The flow solver gives them meaning;
+/// here they are validated names.
+const std::vector<std::string>& boundary_types();
+
+/// One grid of a case.
+struct ComponentGrid {
+  std::string name;
+  std::string generator;     ///< generator type that made it
+  MeshTopology topology;     ///< whole grid (every rank holds all of it)
+  MeshGeometry geometry;     ///< in the grid's reference frame
+  RigidTransform transform;  ///< reference frame → inertial frame
+  std::optional<SurfaceMesh> body_surface;
+  std::vector<std::string> patch_types;  ///< boundary type of each patch, by patch index
+  std::vector<std::string> notes;        ///< the generator's choices
+};
+
+/// Reads the case's `grids:` list, generates each grid and computes its
+/// geometry. Throws InputError naming the file, line and key for a bad entry
+/// (duplicate or malformed name, generator errors, unknown patch or type).
+std::vector<ComponentGrid> read_component_grids(const CaseSection& root);
+
+}  // namespace oversea

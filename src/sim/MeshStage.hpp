@@ -1,0 +1,23 @@
+#pragma once
+// The meshing stage shared by `oversea mesh`, `run` and `demo`: check every
+// component grid, distribute it over the ranks, write it for ParaView and
+// summarise its quality.
+
+#include <vector>
+
+#include "core/Communicator.hpp"
+#include "core/Json.hpp"
+#include "core/Log.hpp"
+#include "sim/ComponentGrid.hpp"
+#include "sim/OutputDirectory.hpp"
+
+namespace oversea {
+
+/// Checks each grid (InputError naming grid and cell for a broken one), logs
+/// its statistics, writes per-rank .vtu pieces (with a .pvtu index on several
+/// ranks), body surfaces as .vtp, and the vtk/grids.pvd and vtk/bodies.pvd
+/// collections. Returns the per-grid JSON for summary.json. Collective.
+Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& out, bool write_vtk,
+                const Communicator& comm, Log& log);
+
+}  // namespace oversea

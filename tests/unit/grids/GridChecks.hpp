@@ -1,0 +1,48 @@
+#pragma once
+// Checks shared by the grid-generator tests: cell validity, patch sizes,
+// surface orientation, observed order of a refinement sequence.
+
+#include <gtest/gtest.h>
+
+#include <initializer_list>
+#include <string>
+
+#include "core/Error.hpp"
+#include "mesh/MeshGeometry.hpp"
+#include "mesh/SurfaceMesh.hpp"
+
+namespace oversea::test {
+
+/// Computes the geometry and adds a failure for every cell with a non-positive
+/// volume or with |Σ S_f| > 1e-12 · Σ |S_f| (an open or mis-ordered cell).
+MeshGeometry expect_valid_cells(const MeshTopology& topology);
+
+/// Sum of all cell volumes [m³].
+Real total_volume(const MeshGeometry& geometry);
+
+/// Number of faces of the patch called `name`, or -1 when it is missing.
+Index patch_size(const MeshTopology& topology, const std::string& name);
+
+/// Adds a failure unless the surface is closed, consistently oriented and
+/// encloses a positive volume.
+void expect_closed_outward(const SurfaceMesh& surface);
+
+/// Observed order log(e_coarse/e_fine)/log(2) of two errors on grids refined by 2.
+Real observed_order(Real e_coarse, Real e_fine);
+
+/// Adds a failure unless `make()` throws InputError whose message contains every
+/// one of `needles`.
+template <class F>
+void expect_input_error(F&& make, std::initializer_list<const char*> needles) {
+  try {
+    make();
+    ADD_FAILURE() << "no InputError thrown (expected one mentioning '" << *needles.begin() << "')";
+  } catch (const InputError& e) {
+    for (const char* needle : needles) {
+      EXPECT_NE(std::string(e.what()).find(needle), std::string::npos)
+          << "message '" << e.what() << "' does not mention '" << needle << "'";
+    }
+  }
+}
+
+}  // namespace oversea::test

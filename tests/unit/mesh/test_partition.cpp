@@ -1,0 +1,135 @@
+// Partitioning a grid over ranks: balanced parts, local meshes whose owned
+// cells are complete and closed, and a halo exchange that delivers the owners'
+// values. Runs on any number of ranks (ctest runs it on 1 and on 2).
+#include <gtest/gtest.h>
+
+#include "core/Communicator.hpp"
+#include "mesh/HaloExchange.hpp"
+#include "mesh/MeshBuilder.hpp"
+#include "mesh/MeshQuality.hpp"
+#include "mesh/Partition.hpp"
+
+namespace oversea {
+namespace {
+
+// n×n×n hexahedra on the unit cube with one boundary patch per side.
+MeshTopology cube(int n) {
+  MeshBuilder b;
+  auto id = [n](int i, int j, int k) { return Index((k * (n + 1) + j) * (n + 1) + i); };
+  for (int k = 0; k <= n; ++k)
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i)
+        b.add_point(Vec3(i, j, k) / n);
+  for (int k = 0; k < n; ++k)
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::vector<Index> c = {
+            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        b.add_cell(CellShape::hexahedron, c);
+        const auto faces = local_faces(CellShape::hexahedron);
+        auto add = [&](int lf, const char* patch) {
+          std::vector<Index> loop;
+          for (int q : faces[lf])
+            loop.push_back(c[q]);
+          b.add_boundary_face(loop, patch);
+        };
+        if (k == 0)
+          add(0, "z_min");
+        if (k == n - 1)
+          add(1, "z_max");
+        if (j == 0)
+          add(2, "y_min");
+        if (i == n - 1)
+          add(3, "x_max");
+        if (j == n - 1)
+          add(4, "y_max");
+        if (i == 0)
+          add(5, "x_min");
+      }
+  return b.build("cube");
+}
+
+TEST(Partition, RcbIsBalancedAndDeterministic) {
+  const MeshTopology t = cube(7);
+  const MeshGeometry g = compute_geometry(t);
+  for (int parts : {1, 2, 3, 5}) {
+    const auto a = partition_rcb(g.cell_centre, parts);
+    EXPECT_EQ(a, partition_rcb(g.cell_centre, parts));
+    std::vector<int> count(parts, 0);
+    for (int r : a)
+      ++count[r];
+    const auto [lo, hi] = std::minmax_element(count.begin(), count.end());
+    EXPECT_LE(*hi - *lo, 1) << parts << " parts";
+  }
+}
+
+TEST(Partition, LocalMeshesCoverTheGridAndOwnedCellsAreClosed) {
+  const MeshTopology t = cube(6);
+  const MeshGeometry g = compute_geometry(t);
+  const int parts = 3;
+  const auto ranks = partition_rcb(g.cell_centre, parts);
+  Index owned_total = 0, boundary_total = 0;
+  Real volume = 0;
+  for (int r = 0; r < parts; ++r) {
+    const LocalMesh lm = extract_local_mesh(t, g, ranks, r);
+    const MeshTopology& lt = lm.topology;
+    owned_total += lt.n_owned_cells;
+    for (const Patch& p : lt.patches)
+      boundary_total += p.n_faces;
+    for (Index c = 0; c < lt.n_owned_cells; ++c)
+      volume += lm.geometry.cell_volume[c];
+    // Every owned cell has all 6 faces locally, and they close.
+    const CellQuality q = cell_quality(lt, lm.geometry);
+    for (Index c = 0; c < lt.n_owned_cells; ++c) {
+      EXPECT_EQ(lt.cell_face_offsets[c + 1] - lt.cell_face_offsets[c], 6);
+      EXPECT_LT(q.closedness[c], 1e-14);
+    }
+    // Internal faces keep owner < neighbour, and ghosts come last.
+    for (Index f = 0; f < lt.n_internal_faces(); ++f) {
+      EXPECT_LT(lt.owner[f], lt.neighbour[f]);
+      EXPECT_LT(lt.owner[f], lt.n_owned_cells);
+    }
+    // Face area vectors still point from owner to neighbour.
+    for (Index f = 0; f < lt.n_internal_faces(); ++f) {
+      const Vec3 d =
+          lm.geometry.cell_centre[lt.neighbour[f]] - lm.geometry.cell_centre[lt.owner[f]];
+      EXPECT_GT(d.dot(lm.geometry.face_area[f]), 0);
+    }
+  }
+  EXPECT_EQ(owned_total, t.n_cells());
+  EXPECT_EQ(boundary_total, t.n_faces() - t.n_internal_faces());
+  EXPECT_NEAR(volume, 1.0, 1e-13);
+}
+
+TEST(Partition, HaloExchangeDeliversOwnerValuesOnEveryRank) {
+  const Communicator comm;
+  const MeshTopology t = cube(8);
+  const MeshGeometry g = compute_geometry(t);
+  const auto ranks = partition_rcb(g.cell_centre, comm.size());
+  const LocalMesh lm = extract_local_mesh(t, g, ranks, comm.rank());
+  const MeshTopology& lt = lm.topology;
+  if (comm.size() > 1) {
+    EXPECT_GT(lt.n_cells(), lt.n_owned_cells);
+  }
+  // A 3-component field known analytically from the global id; ghosts start wrong.
+  std::vector<Real> field(3 * lt.n_cells(), -1.0);
+  for (Index c = 0; c < lt.n_owned_cells; ++c) {
+    for (int k = 0; k < 3; ++k)
+      field[3 * c + k] = 10.0 * lt.cell_global_ids[c] + k;
+  }
+  exchange_halo(comm, lm.halo, field, 3);
+  for (Index c = lt.n_owned_cells; c < lt.n_cells(); ++c) {
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(field[3 * c + k], 10.0 * lt.cell_global_ids[c] + k) << "ghost " << c;
+    }
+  }
+  Real owned_volume = 0;
+  for (Index c = 0; c < lt.n_owned_cells; ++c)
+    owned_volume += lm.geometry.cell_volume[c];
+  EXPECT_NEAR(comm.sum(owned_volume), 1.0, 1e-13);
+  EXPECT_EQ(comm.sum(std::int64_t{lt.n_owned_cells}), t.n_cells());
+}
+
+}  // namespace
+}  // namespace oversea
