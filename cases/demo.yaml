@@ -17,6 +17,20 @@ grids:
     patches:
       x_min: {type: inlet}
       x_max: {type: outlet}
+  - name: hull
+    generator:
+      type: body-of-revolution
+      profile: {type: spheroid, semi_axis_x: 2.0, semi_axis_r: 0.3}
+      n_axial: 64
+      n_around: 32
+      end_spacing: 0.01
+      outer_distance: 0.4
+      first_cell_height: 0.002
+      growth_ratio: 1.2
+    patches:
+      outer: {type: overset}
+    transform:
+      pitch_deg: 5.0
   - name: sphere
     generator:
       type: sphere-o-grid

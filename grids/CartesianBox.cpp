@@ -45,13 +45,14 @@ std::vector<Real> axis_nodes(const std::string& where, const std::string& axis, 
       kind = "clustered to both ends";
       break;
   }
-  if (layers.thicknesses.empty()) throw std::logic_error(context + "unknown AxisSpacing");
+  if (layers.thicknesses.empty())
+    throw std::logic_error(context + "unknown AxisSpacing");
   std::ostringstream note;
-  note << axis << ": " << n << " cells over [" << lo << ", " << hi << "] m, " << kind << ", "
-       << layers.describe();
+  note << axis << ": [" << lo << ", " << hi << "] m, " << kind << ": " << layers.describe();
   notes.push_back(note.str());
   std::vector<Real> nodes = layers.coordinates();
-  for (Real& x : nodes) x += lo;
+  for (Real& x : nodes)
+    x += lo;
   nodes.back() = hi;
   return nodes;
 }
@@ -76,7 +77,8 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
     zs = {options.z_min, options.z_max};
     std::ostringstream note;
     note << "two_d: one cell in z over [" << options.z_min << ", " << options.z_max << "] m";
-    if (options.nz != 1) note << " (nz = " << options.nz << " ignored)";
+    if (options.nz != 1)
+      note << " (nz = " << options.nz << " ignored)";
     grid.notes.push_back(note.str());
   } else {
     zs = axis_nodes(where, "z", options.z_min, options.z_max, options.nz, options.z_spacing,
@@ -91,17 +93,22 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
   MeshBuilder builder;
   for (Index k = 0; k <= nz; ++k) {
     for (Index j = 0; j <= ny; ++j) {
-      for (Index i = 0; i <= nx; ++i) builder.add_point(Vec3(xs[i], ys[j], zs[k]));
+      for (Index i = 0; i <= nx; ++i)
+        builder.add_point(Vec3(xs[i], ys[j], zs[k]));
     }
   }
   // VTK hexahedron: bottom quad counter-clockwise seen from +z, then the top.
   for (Index k = 0; k < nz; ++k) {
     for (Index j = 0; j < ny; ++j) {
       for (Index i = 0; i < nx; ++i) {
-        const std::array<Index, 8> v = {node(i, j, k),         node(i + 1, j, k),
-                                        node(i + 1, j + 1, k), node(i, j + 1, k),
-                                        node(i, j, k + 1),     node(i + 1, j, k + 1),
-                                        node(i + 1, j + 1, k + 1), node(i, j + 1, k + 1)};
+        const std::array<Index, 8> v = {node(i, j, k),
+                                        node(i + 1, j, k),
+                                        node(i + 1, j + 1, k),
+                                        node(i, j + 1, k),
+                                        node(i, j, k + 1),
+                                        node(i + 1, j, k + 1),
+                                        node(i + 1, j + 1, k + 1),
+                                        node(i, j + 1, k + 1)};
         builder.add_cell(CellShape::hexahedron, v);
       }
     }

@@ -57,7 +57,8 @@ GeneratedGrid make_circle_o_grid(const CircleOGridOptions& options, const std::s
           ? clustering_by_count(gap, options.first_cell_height, options.n_radial, context)
           : clustering_by_max_ratio(gap, options.first_cell_height, options.growth_ratio, context);
   std::vector<Real> radii = layers.coordinates();
-  for (Real& r : radii) r += options.radius;
+  for (Real& r : radii)
+    r += options.radius;
   radii.back() = options.outer_radius;
 
   const Index n_around = options.n_around;
@@ -77,7 +78,8 @@ GeneratedGrid make_circle_o_grid(const CircleOGridOptions& options, const std::s
   {
     std::ostringstream note;
     note << "radial: " << layers.describe();
-    if (options.n_radial == 0) note << " (requested growth ratio <= " << options.growth_ratio << ")";
+    if (options.n_radial == 0)
+      note << " (requested growth ratio <= " << options.growth_ratio << ")";
     grid.notes.push_back(note.str());
     if (options.n_radial > 0 && layers.growth_ratio > options.growth_ratio) {
       std::ostringstream warn;
@@ -93,8 +95,8 @@ GeneratedGrid make_circle_o_grid(const CircleOGridOptions& options, const std::s
            << " m at the outer boundary";
     grid.notes.push_back(around.str());
     std::ostringstream z;
-    z << "z: " << n_z << (two_d ? " layer (2-D)" : " layers") << " over [" << z0 << ", "
-      << -z0 << "] m";
+    z << "z: " << n_z << (two_d ? " layer (2-D)" : " layers") << " over [" << z0 << ", " << -z0
+      << "] m";
     grid.notes.push_back(z.str());
   }
 
@@ -117,9 +119,14 @@ GeneratedGrid make_circle_o_grid(const CircleOGridOptions& options, const std::s
   for (Index k = 0; k < n_z; ++k) {
     for (Index j = 0; j < n_radial; ++j) {
       for (Index i = 0; i < n_around; ++i) {
-        const std::array<Index, 8> v = {
-            node(i, j, k),     node(i, j + 1, k),     node(i + 1, j + 1, k),     node(i + 1, j, k),
-            node(i, j, k + 1), node(i, j + 1, k + 1), node(i + 1, j + 1, k + 1), node(i + 1, j, k + 1)};
+        const std::array<Index, 8> v = {node(i, j, k),
+                                        node(i, j + 1, k),
+                                        node(i + 1, j + 1, k),
+                                        node(i + 1, j, k),
+                                        node(i, j, k + 1),
+                                        node(i, j + 1, k + 1),
+                                        node(i + 1, j + 1, k + 1),
+                                        node(i + 1, j, k + 1)};
         builder.add_cell(CellShape::hexahedron, v);
       }
     }
@@ -174,7 +181,7 @@ GeneratedGrid make_circle_o_grid(const CircleOGridOptions& options, const std::s
     }
   }
   for (Index i = 0; i < n_around; ++i) {
-    body.triangles.push_back({bottom, ring(i + 1, 0), ring(i, 0)});  // normal −e_z
+    body.triangles.push_back({bottom, ring(i + 1, 0), ring(i, 0)});   // normal −e_z
     body.triangles.push_back({top, ring(i, n_z), ring(i + 1, n_z)});  // normal +e_z
   }
   grid.body_surface = std::move(body);

@@ -17,7 +17,8 @@ struct GeneratedGrid {
   /// The volume mesh (cells in VTK vertex order, positive volumes).
   MeshTopology topology;
   /// Closed, outward-oriented triangulation of the body the grid wraps; empty
-  /// for background grids. Its points coincide with the wall patch's points.
+  /// for background grids. It passes through the wall patch's points (plus
+  /// centres of end caps where the wall has none).
   std::optional<SurfaceMesh> body_surface;
   /// Human-readable facts the generator chose, one per entry, e.g.
   /// "radial growth ratio 1.1183 (requested <= 1.12), 37 layers, first cell 0.005 m".

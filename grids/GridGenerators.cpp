@@ -1,6 +1,7 @@
 #include "grids/GridGenerators.hpp"
 
 #include "core/Error.hpp"
+#include "grids/BodyOfRevolution.hpp"
 #include "grids/CartesianBox.hpp"
 #include "grids/CircleOGrid.hpp"
 #include "grids/SphereOGrid.hpp"
@@ -84,6 +85,41 @@ GeneratedGrid sphere_o_grid(const CaseSection& s, const std::string& name) {
   return make_sphere_o_grid(o, name);
 }
 
+RadiusProfile read_profile(const CaseSection& s) {
+  const std::string type = s.choice("type", {"spheroid", "table"});
+  if (type == "spheroid") {
+    const Real a = s.required<double>("semi_axis_x", Range::positive());
+    const Real b = s.required<double>("semi_axis_r", Range::positive());
+    const Real x_centre = s.optional<double>("x_centre", 0.0);
+    s.finish();
+    return RadiusProfile::spheroid(a, b, x_centre);
+  }
+  std::vector<double> x = s.required<std::vector<double>>("x");
+  std::vector<double> r = s.required<std::vector<double>>("r", Range::non_negative());
+  if (x.size() != r.size()) {
+    throw InputError(s.where("r") + ": " + s.path() + ".r: has " + std::to_string(r.size()) +
+                     " samples but x has " + std::to_string(x.size()) + "; expected one r per x");
+  }
+  s.finish();
+  return RadiusProfile::table(std::move(x), std::move(r));
+}
+
+GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) {
+  BodyOfRevolutionOptions o;
+  const RadiusProfile profile = read_profile(s.section("profile"));
+  o.n_axial = s.required<int>("n_axial", Range::at_least(2));
+  o.n_around = s.required<int>("n_around", Range::at_least(3));
+  o.outer_distance = s.required<double>("outer_distance", Range::positive());
+  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  o.end_spacing = s.optional<double>("end_spacing", 0.0, Range::non_negative());
+  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
+  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  o.normal_smoothing =
+      s.optional<double>("normal_smoothing", o.normal_smoothing, Range::non_negative());
+  s.finish();
+  return make_body_of_revolution(profile, o, name);
+}
+
 }  // namespace
 
 std::vector<GridGeneratorEntry> grid_generators() {
@@ -92,6 +128,8 @@ std::vector<GridGeneratorEntry> grid_generators() {
        cartesian_box},
       {"circle-o-grid", "O-grid about a circle (2-D) or a cylinder (extruded)", circle_o_grid},
       {"sphere-o-grid", "cubed-sphere O-grid about a sphere (no pole)", sphere_o_grid},
+      {"body-of-revolution", "O-grid about a body of revolution r(x) about the x axis",
+       body_of_revolution},
   };
 }
 

@@ -36,7 +36,7 @@ void validate(const SphereOGridOptions& o, const std::string& where) {
 // [0, n]³ that lie on its surface, each mapped once (so edges and corners of
 // the six faces are shared), and 6·n² quads counter-clockwise seen from outside.
 struct CubedSphere {
-  std::vector<Vec3> directions;            // unit vectors
+  std::vector<Vec3> directions;             // unit vectors
   std::vector<std::array<Index, 4>> quads;  // outward
 };
 
@@ -104,7 +104,8 @@ GeneratedGrid make_sphere_o_grid(const SphereOGridOptions& options, const std::s
           ? clustering_by_count(gap, options.first_cell_height, options.n_radial, context)
           : clustering_by_max_ratio(gap, options.first_cell_height, options.growth_ratio, context);
   std::vector<Real> radii = layers.coordinates();
-  for (Real& r : radii) r += options.radius;
+  for (Real& r : radii)
+    r += options.radius;
   radii.back() = options.outer_radius;
   const Index n_radial = layers.n_layers();
 
@@ -114,7 +115,8 @@ GeneratedGrid make_sphere_o_grid(const SphereOGridOptions& options, const std::s
   {
     std::ostringstream note;
     note << "radial: " << layers.describe();
-    if (options.n_radial == 0) note << " (requested growth ratio <= " << options.growth_ratio << ")";
+    if (options.n_radial == 0)
+      note << " (requested growth ratio <= " << options.growth_ratio << ")";
     grid.notes.push_back(note.str());
     if (options.n_radial > 0 && layers.growth_ratio > options.growth_ratio) {
       std::ostringstream warn;
@@ -142,7 +144,8 @@ GeneratedGrid make_sphere_o_grid(const SphereOGridOptions& options, const std::s
 
   MeshBuilder builder;
   for (Index j = 0; j <= n_radial; ++j) {
-    for (const Vec3& d : shell.directions) builder.add_point(radii[j] * d);
+    for (const Vec3& d : shell.directions)
+      builder.add_point(radii[j] * d);
   }
   // The outward shell quad at layer j is the VTK hexahedron's base (its normal
   // points to the top quad at j + 1).
@@ -167,7 +170,8 @@ GeneratedGrid make_sphere_o_grid(const SphereOGridOptions& options, const std::s
   SurfaceMesh body;
   body.name = grid_name;
   body.points.reserve(n_shell);
-  for (const Vec3& d : shell.directions) body.points.push_back(options.radius * d);
+  for (const Vec3& d : shell.directions)
+    body.points.push_back(options.radius * d);
   for (const auto& q : shell.quads) {
     body.triangles.push_back({q[0], q[1], q[2]});
     body.triangles.push_back({q[0], q[2], q[3]});

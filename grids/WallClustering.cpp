@@ -32,8 +32,7 @@ void check_count(Index n_layers, const std::string& context) {
 }
 
 void check_first_height(Real length, Real first_cell_height, const std::string& context) {
-  if (!(std::isfinite(first_cell_height) && first_cell_height > 0 &&
-        first_cell_height <= length)) {
+  if (!(std::isfinite(first_cell_height) && first_cell_height > 0 && first_cell_height <= length)) {
     std::ostringstream m;
     m << context << "first_cell_height (" << first_cell_height
       << " m) must be positive and at most the length to fill (" << length << " m)";
@@ -56,7 +55,8 @@ Real geometric_sum(Real h1, Real r, Index n) {
 // increasing in r > 0, so this cannot fail once bracketed; 200 halvings reach
 // round-off from any bracket we build).
 Real solve_ratio(Real length, Real h1, Index n) {
-  if (n == 1) return 1.0;
+  if (n == 1)
+    return 1.0;
   Real lo = 0, hi = 1;
   if (geometric_sum(h1, 1.0, n) < length) {
     lo = 1;
@@ -83,7 +83,8 @@ WallClustering geometric(Real length, Real h1, Real ratio, Index n) {
   // Absorb the round-off of the sum in the last layer so the interfaces end
   // exactly at `length`.
   Real inner = 0;
-  for (Index k = 0; k + 1 < n; ++k) inner += c.thicknesses[k];
+  for (Index k = 0; k + 1 < n; ++k)
+    inner += c.thicknesses[k];
   c.thicknesses.back() = length - inner;
   return c;
 }
@@ -92,7 +93,8 @@ WallClustering geometric(Real length, Real h1, Real ratio, Index n) {
 
 std::vector<Real> WallClustering::coordinates() const {
   std::vector<Real> x(thicknesses.size() + 1, 0.0);
-  for (std::size_t k = 0; k < thicknesses.size(); ++k) x[k + 1] = x[k] + thicknesses[k];
+  for (std::size_t k = 0; k < thicknesses.size(); ++k)
+    x[k + 1] = x[k] + thicknesses[k];
   x.back() = length;
   return x;
 }
@@ -124,8 +126,8 @@ WallClustering clustering_by_max_ratio(Real length, Real first_cell_height, Real
     if (++n > k_max_layers) {
       std::ostringstream m;
       m << context << "first_cell_height (" << first_cell_height << " m) and growth_ratio ("
-        << growth_ratio << ") would need more than " << k_max_layers << " layers to fill "
-        << length << " m";
+        << growth_ratio << ") would need more than " << k_max_layers << " layers to fill " << length
+        << " m";
       throw InputError(m.str());
     }
   }
@@ -138,7 +140,8 @@ WallClustering clustering_by_count(Real length, Real first_cell_height, Index n_
   check_length(length, context);
   check_count(n_layers, context);
   check_first_height(length, first_cell_height, context);
-  if (n_layers == 1) return uniform_clustering(length, 1, context);
+  if (n_layers == 1)
+    return uniform_clustering(length, 1, context);
   return geometric(length, first_cell_height, solve_ratio(length, first_cell_height, n_layers),
                    n_layers);
 }
@@ -190,8 +193,8 @@ WallClustering both_ends_clustering(Real length, Index n_layers, Real first_cell
     if (hi > 1e3) {
       std::ostringstream m;
       m << context << "first_cell_height (" << first_cell_height
-        << " m) is too small for two-sided clustering of " << n_layers << " layers over "
-        << length << " m";
+        << " m) is too small for two-sided clustering of " << n_layers << " layers over " << length
+        << " m";
       throw InputError(m.str());
     }
   }
@@ -209,7 +212,8 @@ WallClustering both_ends_clustering(Real length, Index n_layers, Real first_cell
   WallClustering c;
   c.length = length;
   c.thicknesses.resize(n_layers);
-  for (Index i = 0; i < n_layers; ++i) c.thicknesses[i] = x[i + 1] - x[i];
+  for (Index i = 0; i < n_layers; ++i)
+    c.thicknesses[i] = x[i + 1] - x[i];
   c.growth_ratio = 1;
   for (Index i = 0; i + 1 < n_layers; ++i) {
     const Real r = c.thicknesses[i + 1] / c.thicknesses[i];

@@ -39,7 +39,6 @@ struct WallClustering {
   /// One-line summary for GeneratedGrid::notes, e.g. "37 layers, growth ratio
   /// 1.1183, first 0.005 m, last 0.43 m".
   std::string describe() const;
-
 };
 
 /// Geometric layers from `first_cell_height`: the fewest layers whose growth

@@ -298,8 +298,8 @@ struct CaseSection::Impl {
     for (const CaseNode::Entry& entry : node->entries) {
       if (node->declared.count(entry.key) == 0 && closest_match(entry.key, {key})) {
         fail(location(file(), entry.key_origin), path,
-             "unknown key '" + entry.key + "'; did you mean '" + key +
-                 "'? (required key '" + key + "' is missing)");
+             "unknown key '" + entry.key + "'; did you mean '" + key + "'? (required key '" + key +
+                 "' is missing)");
       }
     }
     fail(location(file(), origin), path, "missing required key '" + key + "'");

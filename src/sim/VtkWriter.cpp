@@ -330,7 +330,8 @@ void write_pvtu(const std::filesystem::path& path, const std::vector<std::string
     throw std::invalid_argument("write_pvtu('" + path.string() + "'): no pieces");
   }
   // Declarations must match what write_grid_vtu writes: same names, types,
-  // component counts and order, or ParaView drops or misreads arrays.
+  // component counts and order: VTK 9.1's reader does not check them and
+  // overruns its arrays on a type mismatch (seen as a crash in ParaView).
   std::string xml;
   xml += "<?xml version=\"1.0\"?>\n";
   xml += "<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" byte_order=\"";

@@ -32,7 +32,8 @@ TEST(BodyOfRevolution, CountsFollowTheFormula) {
   EXPECT_EQ(t.n_points(), (2 + (n - 1) * k) * (m + 1));
   EXPECT_EQ(t.n_cells(), n * k * m);
   Index prisms = 0;
-  for (CellShape s : t.cell_shapes) prisms += s == CellShape::prism;
+  for (CellShape s : t.cell_shapes)
+    prisms += s == CellShape::prism;
   EXPECT_EQ(prisms, 2 * k * m);
   // Faces between layers, between stations, between azimuthal neighbours.
   EXPECT_EQ(t.n_internal_faces(), (m - 1) * n * k + (n - 1) * m * k + n * m * k);
@@ -86,7 +87,8 @@ TEST(BodyOfRevolution, LayersAndEndClustering) {
   const Eigen::Vector2d station = profile.point(0.02);
   EXPECT_NEAR((pts[1] - Vec3(station.x(), station.y(), 0.0)).norm(), 0.0, 1e-12);
   bool smoothed = false;
-  for (const auto& note : g.notes) smoothed = smoothed || note.find("smoothed") != std::string::npos;
+  for (const auto& note : g.notes)
+    smoothed = smoothed || note.find("smoothed") != std::string::npos;
   EXPECT_TRUE(smoothed);
 }
 
@@ -142,10 +144,10 @@ TEST(BodyOfRevolution, SpheroidVolumesConvergeAtSecondOrder) {
   const Real pa2 = test::observed_order(e_area[1], e_area[2]);
   const Real pm1 = test::observed_order(e_mesh[0], e_mesh[1]);
   const Real pm2 = test::observed_order(e_mesh[1], e_mesh[2]);
-  std::printf("spheroid body volume: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n",
-              e_body[0], e_body[1], e_body[2], pb1, pb2);
-  std::printf("spheroid body area:   errors %.3e %.3e %.3e, observed orders %.3f %.3f\n",
-              e_area[0], e_area[1], e_area[2], pa1, pa2);
+  std::printf("spheroid body volume: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e_body[0],
+              e_body[1], e_body[2], pb1, pb2);
+  std::printf("spheroid body area:   errors %.3e %.3e %.3e, observed orders %.3f %.3f\n", e_area[0],
+              e_area[1], e_area[2], pa1, pa2);
   std::printf("spheroid shell volume: errors %.3e %.3e %.3e, observed orders %.3f %.3f\n",
               e_mesh[0], e_mesh[1], e_mesh[2], pm1, pm2);
   EXPECT_GE(pb2, 1.8);
@@ -211,12 +213,11 @@ TEST(BodyOfRevolution, BadOptionsAreInputErrors) {
   expect_input_error(with([](auto& o) { o.first_cell_height = 2.0; }), {"first_cell_height"});
   expect_input_error(with([](auto& o) { o.normal_smoothing = -1; }), {"normal_smoothing"});
   expect_input_error(with([](auto& o) { o.n_radial = -1; }), {"n_radial"});
-  expect_input_error(
-      with([](auto& o) {
-        o.n_radial = 0;
-        o.growth_ratio = 0.5;
-      }),
-      {"growth_ratio"});
+  expect_input_error(with([](auto& o) {
+                       o.n_radial = 0;
+                       o.growth_ratio = 0.5;
+                     }),
+                     {"growth_ratio"});
 }
 
 }  // namespace

@@ -30,8 +30,7 @@ TEST(CartesianBox, CountsFollowTheFormula) {
   const Index nx = o.nx, ny = o.ny, nz = o.nz;
   EXPECT_EQ(t.n_cells(), nx * ny * nz);
   EXPECT_EQ(t.n_points(), (nx + 1) * (ny + 1) * (nz + 1));
-  EXPECT_EQ(t.n_internal_faces(),
-            (nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1));
+  EXPECT_EQ(t.n_internal_faces(), (nx - 1) * ny * nz + nx * (ny - 1) * nz + nx * ny * (nz - 1));
   EXPECT_EQ(t.n_faces() - t.n_internal_faces(), 2 * (ny * nz + nx * nz + nx * ny));
   ASSERT_EQ(t.patches.size(), 6u);
   const char* names[] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
@@ -40,7 +39,8 @@ TEST(CartesianBox, CountsFollowTheFormula) {
     EXPECT_EQ(t.patches[p].name, names[p]);
     EXPECT_EQ(t.patches[p].n_faces, sizes[p]);
   }
-  for (CellShape s : t.cell_shapes) EXPECT_EQ(s, CellShape::hexahedron);
+  for (CellShape s : t.cell_shapes)
+    EXPECT_EQ(s, CellShape::hexahedron);
   EXPECT_FALSE(g.body_surface.has_value());
   EXPECT_EQ(g.notes.size(), 3u);
 }
@@ -53,7 +53,7 @@ TEST(CartesianBox, VolumeIsExactAndPatchesFaceOutward) {
   EXPECT_NEAR(test::total_volume(geo), lx * ly * lz, 1e-12 * lx * ly * lz);
 
   // Each patch's area vectors sum to its face area times the outward axis.
-  const Vec3 expected[] = {Vec3(-ly * lz, 0, 0), Vec3(ly * lz, 0, 0), Vec3(0, -lx * lz, 0),
+  const Vec3 expected[] = {Vec3(-ly * lz, 0, 0), Vec3(ly * lz, 0, 0),  Vec3(0, -lx * lz, 0),
                            Vec3(0, lx * lz, 0),  Vec3(0, 0, -lx * ly), Vec3(0, 0, lx * ly)};
   for (int p = 0; p < 6; ++p) {
     const Patch& patch = g.topology.patches[p];

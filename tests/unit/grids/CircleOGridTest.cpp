@@ -62,7 +62,8 @@ TEST(CircleOGrid, TwoDimensionalGridAndGrowthLimit) {
   // Radii of the first points of each ring (i = 0, k = 0): first cell and growth.
   const Index nr = t.n_cells() / 32;
   std::vector<Real> r;
-  for (Index j = 0; j <= nr; ++j) r.push_back(t.points[32 * j].x());
+  for (Index j = 0; j <= nr; ++j)
+    r.push_back(t.points[32 * j].x());
   EXPECT_NEAR(r[1] - r[0], 0.005, 1e-15);
   EXPECT_EQ(r.back(), 5.0);
   for (Index j = 0; j + 2 <= nr; ++j) {

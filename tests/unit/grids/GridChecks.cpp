@@ -23,9 +23,8 @@ MeshGeometry expect_valid_cells(const MeshTopology& topology) {
     if (!positive || !closed) {
       ++reported;
       ADD_FAILURE() << "cell " << c << " (" << to_string(topology.cell_shapes[c]) << ") at "
-                    << geometry.cell_centre[c].transpose() << ": volume "
-                    << geometry.cell_volume[c] << ", |sum S_f| / sum |S_f| = "
-                    << sum[c].norm() / magnitude[c];
+                    << geometry.cell_centre[c].transpose() << ": volume " << geometry.cell_volume[c]
+                    << ", |sum S_f| / sum |S_f| = " << sum[c].norm() / magnitude[c];
     }
   }
   return geometry;
@@ -33,7 +32,8 @@ MeshGeometry expect_valid_cells(const MeshTopology& topology) {
 
 Real total_volume(const MeshGeometry& geometry) {
   Real v = 0;
-  for (Real c : geometry.cell_volume) v += c;
+  for (Real c : geometry.cell_volume)
+    v += c;
   return v;
 }
 

@@ -34,7 +34,8 @@ Real area_by_quadrature(const RadiusProfile& p) {
   const int n = 4000;
   const Real h = p.arc_length() / n;
   Real sum = 0;
-  for (int q = 0; q < n; ++q) sum += p.point((q + 0.5) * h).y();
+  for (int q = 0; q < n; ++q)
+    sum += p.point((q + 0.5) * h).y();
   return 2 * pi * sum * h;
 }
 
@@ -81,12 +82,18 @@ TEST(RadiusProfile, BadInputIsInputError) {
   expect_input_error([] { RadiusProfile::spheroid(0.0, 1.0); }, {"spheroid", "a (0)"});
   expect_input_error([] { RadiusProfile::table({0, 1}, {0, 0}); }, {"at least 3 samples"});
   expect_input_error([] { RadiusProfile::table({0, 1, 2}, {0, 1}); }, {"samples"});
-  expect_input_error([] { RadiusProfile::table({0, 1, 1, 2}, {0, 1, 1, 0}); },
-                     {"x must increase strictly", "x[2]"});
+  expect_input_error(
+      [] {
+        RadiusProfile::table({0, 1, 1, 2}, {0, 1, 1, 0});
+      },
+      {"x must increase strictly", "x[2]"});
   expect_input_error([] { RadiusProfile::table({0, 1, 2}, {0.1, 1, 0}); }, {"nose", "r[0]"});
   expect_input_error([] { RadiusProfile::table({0, 1, 2}, {0, 1, 0.2}); }, {"tail", "r[2]"});
-  expect_input_error([] { RadiusProfile::table({0, 1, 2, 3}, {0, 1, 0, 0}); },
-                     {"positive", "r[2]"});
+  expect_input_error(
+      [] {
+        RadiusProfile::table({0, 1, 2, 3}, {0, 1, 0, 0});
+      },
+      {"positive", "r[2]"});
 }
 
 }  // namespace

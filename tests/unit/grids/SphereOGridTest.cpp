@@ -32,7 +32,8 @@ TEST(SphereOGrid, CountsFollowTheFormula) {
   EXPECT_EQ(t.patches[1].name, "outer");
   EXPECT_EQ(t.patches[0].n_faces, quads);
   EXPECT_EQ(t.patches[1].n_faces, quads);
-  for (CellShape s : t.cell_shapes) EXPECT_EQ(s, CellShape::hexahedron);
+  for (CellShape s : t.cell_shapes)
+    EXPECT_EQ(s, CellShape::hexahedron);
   const MeshGeometry geo = test::expect_valid_cells(t);
 
   // No duplicate points (shared cube edges and corners merged), the wall
@@ -42,7 +43,8 @@ TEST(SphereOGrid, CountsFollowTheFormula) {
       ASSERT_GT((t.points[a] - t.points[b]).norm(), 1e-6) << "points " << a << " and " << b;
     }
   }
-  for (Index a = 0; a < quads + 2; ++a) EXPECT_NEAR(t.points[a].norm(), o.radius, 1e-14);
+  for (Index a = 0; a < quads + 2; ++a)
+    EXPECT_NEAR(t.points[a].norm(), o.radius, 1e-14);
   // The outer patch faces outward, the wall inward.
   for (const Patch& p : t.patches) {
     const Real sign = p.name == "outer" ? 1.0 : -1.0;
@@ -66,7 +68,8 @@ TEST(SphereOGrid, GrowthLimitedLayers) {
   const Index n_shell = 6 * 9 + 2;
   const Index nr = g.topology.n_points() / n_shell - 1;
   std::vector<Real> r;
-  for (Index j = 0; j <= nr; ++j) r.push_back(g.topology.points[j * n_shell].norm());
+  for (Index j = 0; j <= nr; ++j)
+    r.push_back(g.topology.points[j * n_shell].norm());
   EXPECT_NEAR(r[1] - r[0], 0.01, 1e-14);
   EXPECT_NEAR(r.back(), 4.0, 1e-14);
   for (Index j = 0; j + 2 <= nr; ++j) {

@@ -72,7 +72,8 @@ TEST(WallClustering, GivenRatioAndUniform) {
   EXPECT_GT(toward_end.first(), toward_end.last());
 
   const WallClustering u = uniform_clustering(2.0, 8, "test: ");
-  for (Real h : u.thicknesses) EXPECT_NEAR(h, 0.25, 1e-15);
+  for (Real h : u.thicknesses)
+    EXPECT_NEAR(h, 0.25, 1e-15);
   EXPECT_EQ(u.growth_ratio, 1.0);
 }
 
@@ -102,8 +103,7 @@ TEST(WallClustering, BadArgumentsAreInputErrors) {
                      {"first_cell_height"});
   expect_input_error([] { clustering_by_max_ratio(1.0, 0.1, 0.9, "grid 'g': "); },
                      {"growth_ratio"});
-  expect_input_error([] { clustering_by_max_ratio(1.0, 1e-9, 1.0, "grid 'g': "); },
-                     {"layers"});
+  expect_input_error([] { clustering_by_max_ratio(1.0, 1e-9, 1.0, "grid 'g': "); }, {"layers"});
   expect_input_error([] { clustering_by_max_ratio(-1.0, 0.1, 1.2, "grid 'g': "); }, {"length"});
   expect_input_error([] { clustering_by_count(1.0, 0.1, 0, "grid 'g': "); }, {"layer count"});
   expect_input_error([] { clustering_by_ratio(1.0, 5, 0.0, "grid 'g': "); }, {"growth_ratio"});

@@ -1,0 +1,326 @@
+#include "grids/BodyOfRevolution.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "core/Error.hpp"
+#include "grids/WallClustering.hpp"
+#include "mesh/MeshBuilder.hpp"
+
+namespace oversea {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+constexpr Real pi = std::numbers::pi;
+
+void validate(const BodyOfRevolutionOptions& o, const RadiusProfile& profile,
+              const std::string& where) {
+  std::ostringstream m;
+  if (o.n_axial < 2) {
+    m << "n_axial (" << o.n_axial << ") must be at least 2";
+  } else if (o.n_around < 3) {
+    m << "n_around (" << o.n_around << ") must be at least 3";
+  } else if (!(std::isfinite(o.end_spacing) && o.end_spacing >= 0 &&
+               o.end_spacing <= profile.arc_length() / o.n_axial * (1 + 1e-12))) {
+    m << "end_spacing (" << o.end_spacing << " m) must be 0 (uniform) or positive and at most "
+      << "the meridian length over n_axial (" << profile.arc_length() / o.n_axial << " m)";
+  } else if (!(std::isfinite(o.outer_distance) && o.outer_distance > 0)) {
+    m << "outer_distance (" << o.outer_distance << " m) must be positive";
+  } else if (o.n_radial < 0) {
+    m << "n_radial (" << o.n_radial << ") must be 0 (derive from growth_ratio) or positive";
+  } else if (!(std::isfinite(o.normal_smoothing) && o.normal_smoothing >= 0)) {
+    m << "normal_smoothing (" << o.normal_smoothing << ") must be 0 (none) or positive";
+  } else {
+    return;
+  }
+  throw InputError(where + m.str());
+}
+
+// 2-D cross product (z component), positive when b is counter-clockwise of a.
+Real cross(const Vec2& a, const Vec2& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
+
+// Offset directions of the meridian grid lines: the angle α of the wall normal
+// (α = π at the nose, 0 at the tail, in (0, π) between since r > 0 there),
+// averaged with a Gaussian of width σ along the arc length. α is extended past
+// the poles by odd reflection, α(−s) = 2π − α(s) and α(L + s) = −α(L − s) (the
+// mirrored meridian), so the average keeps the poles' directions on the axis and
+// stays inside (0, π) in between.
+class OffsetDirections {
+ public:
+  explicit OffsetDirections(const RadiusProfile& profile)
+      : m_length(profile.arc_length()), m_step(m_length / k_samples), m_alpha(k_samples + 1) {
+    for (int q = 0; q <= k_samples; ++q) {
+      const Vec2 n = profile.normal(q * m_step);
+      m_alpha[q] = std::atan2(n.y(), n.x());
+    }
+    m_alpha.front() = pi;
+    m_alpha.back() = 0;
+  }
+
+  // Direction at arc length s for smoothing width sigma [m]; `wall` is the exact
+  // wall normal there, used when sigma is below the sampling step.
+  Vec2 direction(Real s, Real sigma, const Vec2& wall) const {
+    if (sigma < m_step)
+      return wall;
+    sigma = std::min(sigma, m_length);
+    const int n = std::clamp(static_cast<int>(std::ceil(8 * sigma / m_step)), 16, 512);
+    const Real h = 8 * sigma / n;
+    Real sum = 0, weight = 0;
+    for (int q = 0; q < n; ++q) {
+      const Real u = -4 * sigma + (q + 0.5) * h;  // midpoint rule over ±4σ
+      const Real w = std::exp(-0.5 * (u / sigma) * (u / sigma));
+      sum += w * extended_alpha(s + u);
+      weight += w;
+    }
+    const Real alpha = sum / weight;
+    return {std::cos(alpha), std::sin(alpha)};
+  }
+
+ private:
+  static constexpr int k_samples = 4096;
+
+  Real sampled_alpha(Real s) const {  // s in [0, L]
+    const Real t = std::clamp(s / m_step, 0.0, static_cast<Real>(k_samples));
+    const int q = std::min(static_cast<int>(t), k_samples - 1);
+    const Real w = t - q;
+    return (1 - w) * m_alpha[q] + w * m_alpha[q + 1];
+  }
+
+  // The reflections make α(s + 2L) = α(s) − 2π.
+  Real extended_alpha(Real s) const {
+    const Real period = 2 * m_length;
+    const Real turns = std::floor(s / period);
+    const Real u = s - turns * period;  // in [0, 2L)
+    const Real base = u <= m_length ? sampled_alpha(u) : -sampled_alpha(period - u);
+    return base - 2 * pi * turns;
+  }
+
+  Real m_length, m_step;
+  std::vector<Real> m_alpha;
+};
+
+}  // namespace
+
+GeneratedGrid make_body_of_revolution(const RadiusProfile& profile,
+                                      const BodyOfRevolutionOptions& options,
+                                      const std::string& grid_name) {
+  const std::string where = "grid '" + grid_name + "': ";
+  validate(options, profile, where);
+  GeneratedGrid grid;
+
+  // Meridian stations by arc length: i = 0 is the nose pole, i = n_axial the tail.
+  const Index n_axial = options.n_axial;
+  const Real length = profile.arc_length();
+  const WallClustering axial =
+      options.end_spacing > 0
+          ? both_ends_clustering(length, n_axial, options.end_spacing, where + "end_spacing: ")
+          : uniform_clustering(length, n_axial, where + "n_axial: ");
+  const std::vector<Real> s = axial.coordinates();
+
+  const WallClustering layers =
+      options.n_radial > 0
+          ? clustering_by_count(options.outer_distance, options.first_cell_height, options.n_radial,
+                                where + "normal layers: ")
+          : clustering_by_max_ratio(options.outer_distance, options.first_cell_height,
+                                    options.growth_ratio, where + "normal layers: ");
+  const Index n_radial = layers.n_layers();
+  const std::vector<Real> d = layers.coordinates();
+
+  // Meridian grid p[i][j] in the (x, r) half plane.
+  const OffsetDirections directions(profile);
+  std::vector<std::vector<Vec2>> p(n_axial + 1, std::vector<Vec2>(n_radial + 1));
+  Real max_turn = 0;  // largest angle between a grid line and the wall normal [rad]
+  for (Index i = 0; i <= n_axial; ++i) {
+    const Vec2 wall = profile.point(s[i]);
+    const Vec2 normal = profile.normal(s[i]);
+    p[i][0] = wall;
+    for (Index j = 0; j < n_radial; ++j) {
+      if (options.normal_smoothing == 0 || i == 0 || i == n_axial) {
+        // Straight along the normal; at the poles exactly along the axis.
+        p[i][j + 1] = wall + d[j + 1] * normal;
+        continue;
+      }
+      // March along the direction field, taken at mid-layer (second order).
+      const Real sigma = options.normal_smoothing * 0.5 * (d[j] + d[j + 1]);
+      const Vec2 m = directions.direction(s[i], sigma, normal);
+      p[i][j + 1] = p[i][j] + (d[j + 1] - d[j]) * m;
+      max_turn = std::max(max_turn, std::acos(std::clamp(m.dot(normal), -1.0, 1.0)));
+    }
+  }
+
+  // Every meridian cell must be strictly convex (counter-clockwise in (x, r)),
+  // and every point off the poles strictly off the axis, or the revolved cells
+  // fold.
+  for (Index i = 0; i < n_axial; ++i) {
+    for (Index j = 0; j < n_radial; ++j) {
+      const std::array<Vec2, 4> c = {p[i][j], p[i + 1][j], p[i + 1][j + 1], p[i][j + 1]};
+      bool convex = true;
+      for (int k = 0; k < 4; ++k) {
+        convex = convex && cross(c[(k + 1) % 4] - c[k], c[(k + 3) % 4] - c[k]) > 0;
+      }
+      const bool off_axis =
+          (i == 0 || p[i][j + 1].y() > 0) && (i + 1 == n_axial || p[i + 1][j + 1].y() > 0);
+      if (!convex || !off_axis) {
+        const Vec2 centre = 0.25 * (c[0] + c[1] + c[2] + c[3]);
+        std::ostringstream m;
+        m << where << "offset layers cross near x = " << centre.x() << " m, r = " << centre.y()
+          << " m (meridian cell " << i << " of " << n_axial << ", layer " << j << " of " << n_radial
+          << "), which would give cells of negative volume; increase "
+          << "normal_smoothing (" << options.normal_smoothing << ") or reduce outer_distance ("
+          << options.outer_distance << " m)";
+        throw InputError(m.str());
+      }
+    }
+  }
+
+  {
+    grid.notes.push_back("profile: " + profile.describe());
+    std::ostringstream axial_note;
+    axial_note << "meridian: " << n_axial << " cells by arc length, "
+               << (options.end_spacing > 0 ? "clustered to nose and tail, " : "uniform, ")
+               << axial.describe();
+    grid.notes.push_back(axial_note.str());
+    std::ostringstream layer_note;
+    layer_note << "normal layers: " << layers.describe() << " over " << options.outer_distance
+               << " m";
+    if (options.n_radial == 0) {
+      layer_note << " (requested growth ratio <= " << options.growth_ratio << ")";
+    }
+    grid.notes.push_back(layer_note.str());
+    if (options.n_radial > 0 && layers.growth_ratio > options.growth_ratio) {
+      std::ostringstream warn;
+      warn << "normal growth ratio " << std::setprecision(5) << layers.growth_ratio
+           << " exceeds growth_ratio (" << options.growth_ratio << "): n_radial ("
+           << options.n_radial << ") is too small for first_cell_height ("
+           << options.first_cell_height << " m)";
+      grid.notes.push_back(warn.str());
+    }
+    std::ostringstream smoothing;
+    if (options.normal_smoothing == 0) {
+      smoothing << "offsets: straight along the wall normals (normal_smoothing = 0)";
+    } else {
+      smoothing << "offsets: directions smoothed over " << options.normal_smoothing
+                << " x wall distance; grid lines turn up to " << std::setprecision(3)
+                << max_turn * 180 / pi << " deg from the wall normal";
+    }
+    grid.notes.push_back(smoothing.str());
+    std::ostringstream around;
+    around << "around: " << options.n_around << " cells; prisms at nose and tail";
+    grid.notes.push_back(around.str());
+  }
+
+  // Revolve. Point numbering per layer j: nose pole, rings of stations
+  // 1 … n_axial − 1 (n_around points each), tail pole.
+  const Index n_around = options.n_around;
+  const Index per_layer = 2 + (n_axial - 1) * n_around;
+  auto node = [&](Index i, Index j, Index k) -> Index {
+    const Index base = j * per_layer;
+    if (i == 0)
+      return base;
+    if (i == n_axial)
+      return base + per_layer - 1;
+    return base + 1 + (i - 1) * n_around + k % n_around;
+  };
+  std::vector<Real> cos_t(n_around), sin_t(n_around);
+  for (Index k = 0; k < n_around; ++k) {
+    cos_t[k] = std::cos(2 * pi * k / n_around);
+    sin_t[k] = std::sin(2 * pi * k / n_around);
+  }
+  auto revolve = [&](const Vec2& q, Index k) {
+    return Vec3(q.x(), q.y() * cos_t[k], q.y() * sin_t[k]);
+  };
+
+  MeshBuilder builder;
+  for (Index j = 0; j <= n_radial; ++j) {
+    builder.add_point(Vec3(p[0][j].x(), 0, 0));
+    for (Index i = 1; i < n_axial; ++i) {
+      for (Index k = 0; k < n_around; ++k)
+        builder.add_point(revolve(p[i][j], k));
+    }
+    builder.add_point(Vec3(p[n_axial][j].x(), 0, 0));
+  }
+
+  // In 3-D, (meridian tangent t, outward direction, e_θ) is right-handed, so the
+  // meridian quad (i, j) → (i+1, j) → (i+1, j+1) → (i, j+1) at angle θ_k is a
+  // VTK hexahedron base whose normal points to θ_{k+1}. At the poles the quad
+  // collapses to the prism's triangles; VTK_WEDGE wants triangle (0, 1, 2)
+  // normal pointing away from (3, 4, 5).
+  for (Index j = 0; j < n_radial; ++j) {
+    for (Index i = 0; i < n_axial; ++i) {
+      for (Index k = 0; k < n_around; ++k) {
+        if (i == 0) {
+          const std::array<Index, 6> v = {node(0, j, 0),     node(1, j, k),
+                                          node(1, j, k + 1), node(0, j + 1, 0),
+                                          node(1, j + 1, k), node(1, j + 1, k + 1)};
+          builder.add_cell(CellShape::prism, v);
+        } else if (i + 1 == n_axial) {
+          const std::array<Index, 6> v = {node(n_axial, j, 0),   node(i, j, k + 1),
+                                          node(i, j, k),         node(n_axial, j + 1, 0),
+                                          node(i, j + 1, k + 1), node(i, j + 1, k)};
+          builder.add_cell(CellShape::prism, v);
+        } else {
+          const std::array<Index, 8> v = {node(i, j, k),
+                                          node(i + 1, j, k),
+                                          node(i + 1, j + 1, k),
+                                          node(i, j + 1, k),
+                                          node(i, j, k + 1),
+                                          node(i + 1, j, k + 1),
+                                          node(i + 1, j + 1, k + 1),
+                                          node(i, j + 1, k + 1)};
+          builder.add_cell(CellShape::hexahedron, v);
+        }
+      }
+    }
+  }
+
+  builder.declare_patch("wall");
+  builder.declare_patch("outer");
+  for (Index side = 0; side < 2; ++side) {
+    const Index j = side == 0 ? 0 : n_radial;
+    const std::string patch = side == 0 ? "wall" : "outer";
+    for (Index i = 0; i < n_axial; ++i) {
+      for (Index k = 0; k < n_around; ++k) {
+        if (i == 0) {
+          const std::array<Index, 3> f = {node(0, j, 0), node(1, j, k), node(1, j, k + 1)};
+          builder.add_boundary_face(f, patch);
+        } else if (i + 1 == n_axial) {
+          const std::array<Index, 3> f = {node(i, j, k), node(n_axial, j, 0), node(i, j, k + 1)};
+          builder.add_boundary_face(f, patch);
+        } else {
+          const std::array<Index, 4> f = {node(i, j, k), node(i + 1, j, k), node(i + 1, j, k + 1),
+                                          node(i, j, k + 1)};
+          builder.add_boundary_face(f, patch);
+        }
+      }
+    }
+  }
+  grid.topology = builder.build(grid_name);
+
+  // Body surface: the wall points (layer 0 numbering), outward. The quad
+  // (i, k) → (i, k+1) → (i+1, k+1) → (i+1, k) has normal e_θ × t, out of the body.
+  SurfaceMesh body;
+  body.name = grid_name;
+  body.points.assign(grid.topology.points.begin(), grid.topology.points.begin() + per_layer);
+  const Index nose = node(0, 0, 0), tail = node(n_axial, 0, 0);
+  for (Index k = 0; k < n_around; ++k) {
+    body.triangles.push_back({nose, node(1, 0, k + 1), node(1, 0, k)});
+    for (Index i = 1; i + 1 < n_axial; ++i) {
+      const Index a = node(i, 0, k), b = node(i, 0, k + 1), c = node(i + 1, 0, k + 1),
+                  e = node(i + 1, 0, k);
+      body.triangles.push_back({a, b, c});
+      body.triangles.push_back({a, c, e});
+    }
+    body.triangles.push_back({tail, node(n_axial - 1, 0, k), node(n_axial - 1, 0, k + 1)});
+  }
+  grid.body_surface = std::move(body);
+  return grid;
+}
+
+}  // namespace oversea
