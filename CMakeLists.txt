@@ -22,6 +22,8 @@ add_subdirectory(src/mesh)
 add_subdirectory(grids)
 add_subdirectory(assembly)
 add_subdirectory(src/linalg)
+add_subdirectory(src/fv)
+add_subdirectory(src/flow)
 add_subdirectory(src/sim)
 add_subdirectory(src/app)
 

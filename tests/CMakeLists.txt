@@ -21,6 +21,8 @@ oversea_unit_tests(mesh)
 oversea_unit_tests(grids)
 oversea_unit_tests(assembly)
 oversea_unit_tests(linalg)
+oversea_unit_tests(fv)
+oversea_unit_tests(flow)
 oversea_unit_tests(sim ${VTK_LIBRARIES})
 
 # The command-line tests need the binary.

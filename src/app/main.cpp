@@ -10,6 +10,7 @@
 #include "core/Communicator.hpp"
 #include "core/Error.hpp"
 #include "core/Log.hpp"
+#include "linalg/PetscSession.hpp"
 #include "sim/BuildInfo.hpp"
 
 namespace {
@@ -41,10 +42,9 @@ int dispatch(const oversea::CommandLine& cl, const oversea::Communicator& comm, 
 }  // namespace
 
 int main(int argc, char** argv) {
-  // Fast singleton start-up when not launched by mpirun (TOOLCHAIN.md).
-  setenv("OMPI_MCA_pml", "ob1", 0);
-  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
   oversea::MpiSession mpi(&argc, &argv);
+  // PETSc options come from case files only (PetscSession ignores argv).
+  oversea::PetscSession petsc;
   const oversea::Communicator comm;
   oversea::Log log(std::cout, comm.rank() == 0);
   int status = 0;

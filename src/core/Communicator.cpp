@@ -1,5 +1,8 @@
 #include "core/Communicator.hpp"
 
+#include <cstdlib>
+#include <filesystem>
+
 namespace oversea {
 
 int Communicator::rank() const {
@@ -45,6 +48,16 @@ void Communicator::barrier() const {
 MpiSession::MpiSession(int* argc, char*** argv) {
   int running = 0;
   MPI_Initialized(&running);
+  const bool singleton = std::getenv("OMPI_COMM_WORLD_SIZE") == nullptr;
+  if (!running && singleton) {
+    setenv("OMPI_MCA_pml", "ob1", 0);
+    setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
+    std::string pattern = (std::filesystem::temp_directory_path() / "oversea-mpi-XXXXXX").string();
+    if (mkdtemp(pattern.data()) != nullptr) {
+      m_session_directory = pattern;
+      setenv("OMPI_MCA_orte_tmpdir_base", m_session_directory.c_str(), 1);
+    }
+  }
   if (!running) {
     MPI_Init(argc, argv);
     m_owns = true;

@@ -5,6 +5,7 @@
 #include <mpi.h>
 
 #include <cstdint>
+#include <string>
 
 namespace oversea {
 
@@ -35,6 +36,11 @@ class Communicator {
 
 /// Starts MPI when constructed and finalises it when destroyed, unless MPI was
 /// already running (then it leaves it alone). One per process, in main().
+///
+/// A process not launched by mpirun starts as an OpenMPI singleton. Those get
+/// the fast start-up settings of TOOLCHAIN.md, and a session directory of their
+/// own: concurrent singletons (ctest -j, several runs at once) otherwise share
+/// /tmp/ompi.<host>.<uid> and one's clean-up breaks another's start-up.
 class MpiSession {
  public:
   MpiSession(int* argc, char*** argv);
@@ -44,6 +50,7 @@ class MpiSession {
 
  private:
   bool m_owns = false;
+  std::string m_session_directory;  ///< removed after MPI_Finalize; empty under mpirun
 };
 
 }  // namespace oversea

@@ -1,8 +1,12 @@
 #include "core/Json.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
+
+#include "core/Error.hpp"
 
 namespace oversea {
 namespace {
@@ -50,6 +54,171 @@ void write_number(std::string& out, double d) {
   out.append(buf, result.ptr);
 }
 }  // namespace
+
+namespace {
+
+// Recursive-descent reader for the reference-data files (RFC 8259 subset:
+// everything but \u escapes beyond ASCII).
+class Reader {
+ public:
+  Reader(const std::string& text, const std::string& source) : m_text(text), m_source(source) {}
+
+  Json document() {
+    Json value = parse_value();
+    skip_space();
+    if (m_pos != m_text.size())
+      fail("unexpected text after the JSON value");
+    return value;
+  }
+
+ private:
+  const std::string& m_text;
+  const std::string& m_source;
+  std::size_t m_pos = 0;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    const auto line =
+        1 + std::count(m_text.begin(), m_text.begin() + static_cast<std::ptrdiff_t>(m_pos), '\n');
+    throw InputError(m_source + ":" + std::to_string(line) + ": malformed JSON: " + what);
+  }
+  void skip_space() {
+    while (m_pos < m_text.size() && std::isspace(static_cast<unsigned char>(m_text[m_pos])))
+      ++m_pos;
+  }
+  bool consume(char c) {
+    skip_space();
+    if (m_pos < m_text.size() && m_text[m_pos] == c) {
+      ++m_pos;
+      return true;
+    }
+    return false;
+  }
+  void expect(char c) {
+    if (!consume(c))
+      fail(std::string("expected '") + c + "'");
+  }
+  std::string parse_string() {
+    expect('"');
+    std::string out;
+    while (m_pos < m_text.size() && m_text[m_pos] != '"') {
+      char c = m_text[m_pos++];
+      if (c == '\\') {
+        if (m_pos >= m_text.size())
+          fail("unfinished escape");
+        const char e = m_text[m_pos++];
+        switch (e) {
+          case 'n':
+            c = '\n';
+            break;
+          case 't':
+            c = '\t';
+            break;
+          case 'r':
+            c = '\r';
+            break;
+          case 'b':
+            c = '\b';
+            break;
+          case 'f':
+            c = '\f';
+            break;
+          case 'u': {
+            if (m_pos + 4 > m_text.size())
+              fail("short \\u escape");
+            c = static_cast<char>(std::stoi(m_text.substr(m_pos, 4), nullptr, 16) & 0x7f);
+            m_pos += 4;
+            break;
+          }
+          default:
+            c = e;
+        }
+      }
+      out += c;
+    }
+    expect('"');
+    return out;
+  }
+  Json parse_value() {
+    skip_space();
+    if (m_pos >= m_text.size())
+      fail("unexpected end of text");
+    const char c = m_text[m_pos];
+    if (c == '{') {
+      ++m_pos;
+      Json obj = Json::object();
+      if (consume('}'))
+        return obj;
+      do {
+        skip_space();
+        const std::string key = parse_string();
+        expect(':');
+        obj[key] = parse_value();
+      } while (consume(','));
+      expect('}');
+      return obj;
+    }
+    if (c == '[') {
+      ++m_pos;
+      Json arr = Json::array();
+      if (consume(']'))
+        return arr;
+      do {
+        arr.push_back(parse_value());
+      } while (consume(','));
+      expect(']');
+      return arr;
+    }
+    if (c == '"')
+      return Json(parse_string());
+    if (m_text.compare(m_pos, 4, "true") == 0)
+      return m_pos += 4, Json(true);
+    if (m_text.compare(m_pos, 5, "false") == 0)
+      return m_pos += 5, Json(false);
+    if (m_text.compare(m_pos, 4, "null") == 0)
+      return m_pos += 4, Json(nullptr);
+    double value = 0;
+    const auto result =
+        std::from_chars(m_text.data() + m_pos, m_text.data() + m_text.size(), value);
+    if (result.ec != std::errc())
+      fail("expected a value");
+    m_pos = static_cast<std::size_t>(result.ptr - m_text.data());
+    return Json(value);
+  }
+};
+
+}  // namespace
+
+Json Json::parse(const std::string& text, const std::string& source) {
+  return Reader(text, source).document();
+}
+
+double Json::number() const {
+  if (const auto* d = std::get_if<double>(&m_value))
+    return *d;
+  throw std::logic_error("Json: not a number");
+}
+
+const std::string& Json::string() const {
+  if (const auto* s = std::get_if<std::string>(&m_value))
+    return *s;
+  throw std::logic_error("Json: not a string");
+}
+
+const Json::Array& Json::array_items() const {
+  if (const auto* a = std::get_if<Array>(&m_value))
+    return *a;
+  throw std::logic_error("Json: not an array");
+}
+
+const Json& Json::at(const std::string& key) const {
+  if (const auto* obj = std::get_if<Object>(&m_value)) {
+    for (const auto& [k, v] : *obj) {
+      if (k == key)
+        return v;
+    }
+  }
+  throw InputError("JSON: missing key '" + key + "'");
+}
 
 Json& Json::operator[](const std::string& key) {
   if (std::holds_alternative<std::nullptr_t>(m_value))

@@ -43,6 +43,23 @@ class Json {
   /// True for an object holding `key`.
   bool contains(const std::string& key) const;
 
+  /// Parses JSON text; throws InputError naming `source` and the line of the
+  /// first syntax error.
+  static Json parse(const std::string& text, const std::string& source);
+
+  bool is_number() const { return std::holds_alternative<double>(m_value); }
+  bool is_string() const { return std::holds_alternative<std::string>(m_value); }
+  bool is_array() const { return std::holds_alternative<Array>(m_value); }
+  bool is_object() const { return std::holds_alternative<Object>(m_value); }
+  /// The number (throws std::logic_error unless is_number()).
+  double number() const;
+  /// The string (throws std::logic_error unless is_string()).
+  const std::string& string() const;
+  /// The elements (throws std::logic_error unless is_array()).
+  const Array& array_items() const;
+  /// Member `key` of an object; throws InputError naming the key if absent.
+  const Json& at(const std::string& key) const;
+
   /// Serialises with `indent` spaces per level (0: one line). Non-finite
   /// numbers become null, since JSON has no NaN or infinity.
   std::string dump(int indent = 2) const;

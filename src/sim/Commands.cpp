@@ -10,6 +10,8 @@
 #include "sim/BuildInfo.hpp"
 #include "sim/ComponentGrid.hpp"
 #include "sim/DemoCase.hpp"
+#include "sim/FlowCase.hpp"
+#include "sim/FlowRun.hpp"
 #include "sim/MeshStage.hpp"
 #include "sim/OutputDirectory.hpp"
 
@@ -37,6 +39,7 @@ struct CaseHeader {
   std::string name;
   std::string description;
   bool write_vtk = true;
+  int vtk_interval = 0;  ///< flow fields every N steps (0: at the end only)
 };
 
 CaseHeader read_header(const CaseSection& root, const std::string& fallback_name) {
@@ -45,6 +48,7 @@ CaseHeader read_header(const CaseSection& root, const std::string& fallback_name
   h.description = root.optional<std::string>("description", "");
   if (auto output = root.optional_section("output")) {
     h.write_vtk = output->optional<bool>("vtk", true);
+    h.vtk_interval = output->optional<int>("interval", 0, Range::non_negative());
     output->finish();
   }
   return h;
@@ -66,6 +70,9 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   const CaseSection root = doc.root();
   const CaseHeader header = read_header(root, fallback_name);
   std::vector<ComponentGrid> grids = read_component_grids(root);
+  std::optional<FlowCase> flow;
+  if (has_flow(root))
+    flow = read_flow_case(root);
   root.finish();
 
   std::int64_t cells_total = 0;
@@ -102,11 +109,17 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log);
     summary["cells_total"] = static_cast<long long>(cells_total);
     summary["grids"] = grid_json;
-    if (mode != Mode::mesh) {
-      // The flow solver arrives with the next issue; say so rather than pretend.
-      summary["solver"] = "none: this version builds and writes the grids only";
+    if (mode != Mode::mesh && flow) {
+      const std::filesystem::path case_dir =
+          mode == Mode::demo ? std::filesystem::path(".") : args.case_file.parent_path();
+      summary["flow"] =
+          run_flow(grids, *flow, case_dir, out, header.write_vtk, header.vtk_interval, comm, log);
+      summary["solver"] = flow->pimple.steady ? "SIMPLE" : "PIMPLE";
+    } else if (mode != Mode::mesh) {
+      summary["solver"] =
+          "none: the case has no flow section, so only the grids were built and written";
       log.warn(
-          "no flow solver in this version: the grids were built and written, nothing was solved");
+          "the case has no flow section: the grids were built and written, nothing was solved");
     }
     const double wall =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,8 +1,8 @@
 #include "sim/ComponentGrid.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <numbers>
-#include <regex>
 #include <set>
 
 #include "core/ClosestMatch.hpp"
@@ -29,6 +29,15 @@ std::string default_boundary_type(const std::string& patch) {
   return "far-field";
 }
 
+// A letter, then letters, digits, '_' or '-': safe in file names everywhere.
+bool is_valid_grid_name(const std::string& name) {
+  if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0])))
+    return false;
+  return std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '_' || ch == '-';
+  });
+}
+
 RigidTransform read_transform(const CaseSection& s) {
   const Real deg = std::numbers::pi / 180.0;
   const Vec3 translation = s.optional<Vec3>("translation", Vec3::Zero());
@@ -51,11 +60,10 @@ const std::vector<std::string>& boundary_types() {
 std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
   std::vector<ComponentGrid> grids;
   std::set<std::string> names;
-  static const std::regex name_pattern("[A-Za-z][A-Za-z0-9_-]*");
   for (const CaseSection& g : root.sections("grids")) {
     ComponentGrid grid;
     grid.name = g.required<std::string>("name");
-    if (!std::regex_match(grid.name, name_pattern)) {
+    if (!is_valid_grid_name(grid.name)) {
       throw InputError(g.where("name") + ": " + g.path() + ".name: '" + grid.name +
                        "' is not a valid grid name; expected a letter followed by letters, digits, "
                        "'_' or '-' (it names output files)");
@@ -78,9 +86,9 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
     if (auto t = g.optional_section("transform"))
       grid.transform = read_transform(*t);
 
-    grid.patch_types.resize(grid.topology.patches.size());
+    grid.patches.resize(grid.topology.patches.size());
     for (std::size_t p = 0; p < grid.topology.patches.size(); ++p) {
-      grid.patch_types[p] = default_boundary_type(grid.topology.patches[p].name);
+      grid.patches[p].type = default_boundary_type(grid.topology.patches[p].name);
     }
     if (auto patches = g.optional_section("patches")) {
       std::vector<std::string> available;
@@ -96,7 +104,17 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
                            " (patches: " + join(available) + ")");
         }
         const CaseSection bc = patches->section(key);
-        grid.patch_types[index] = bc.choice("type", boundary_types());
+        PatchSpec& spec = grid.patches[index];
+        spec.type = bc.choice("type", boundary_types());
+        // Only the types that use a value accept it, so a stray key is caught.
+        if (spec.type == "wall" || spec.type == "inlet") {
+          if (bc.has("velocity"))
+            spec.velocity = bc.required<Vec3>("velocity");
+        }
+        if (spec.type == "outlet" || spec.type == "opening" || spec.type == "far-field") {
+          if (bc.has("pressure"))
+            spec.pressure = bc.required<double>("pressure");
+        }
         bc.finish();
       }
       patches->finish();

@@ -18,6 +18,14 @@ namespace oversea {
 /// here they are validated names.
 const std::vector<std::string>& boundary_types();
 
+/// What a case says about one patch: its boundary type and, where the type
+/// takes them, a wall or inlet velocity [m/s] and a static pressure [Pa].
+struct PatchSpec {
+  std::string type;
+  std::optional<Vec3> velocity;
+  std::optional<Real> pressure;
+};
+
 /// One grid of a case.
 struct ComponentGrid {
   std::string name;
@@ -26,8 +34,8 @@ struct ComponentGrid {
   MeshGeometry geometry;     ///< in the grid's reference frame
   RigidTransform transform;  ///< reference frame → inertial frame
   std::optional<SurfaceMesh> body_surface;
-  std::vector<std::string> patch_types;  ///< boundary type of each patch, by patch index
-  std::vector<std::string> notes;        ///< the generator's choices
+  std::vector<PatchSpec> patches;  ///< boundary condition of each patch, by patch index
+  std::vector<std::string> notes;  ///< the generator's choices
 };
 
 /// Reads the case's `grids:` list, generates each grid and computes its

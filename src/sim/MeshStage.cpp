@@ -63,7 +63,7 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
     for (std::size_t p = 0; p < grid.topology.patches.size(); ++p) {
       log.info("  patch " + grid.topology.patches[p].name + ": " +
                std::to_string(grid.topology.patches[p].n_faces) + " faces, type " +
-               grid.patch_types[p]);
+               grid.patches[p].type);
     }
     log.info("  volume " + format("%.6g", s.total_volume) + " m^3, cell volume " +
              format("%.3g", s.min_volume) + " .. " + format("%.3g", s.max_volume) + " m^3");
@@ -84,7 +84,7 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
     for (std::size_t p = 0; p < grid.topology.patches.size(); ++p) {
       Json pj = Json::object();
       pj["name"] = grid.topology.patches[p].name;
-      pj["type"] = grid.patch_types[p];
+      pj["type"] = grid.patches[p].type;
       pj["faces"] = static_cast<long long>(grid.topology.patches[p].n_faces);
       patches.push_back(pj);
     }

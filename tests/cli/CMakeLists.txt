@@ -10,7 +10,24 @@ set_tests_properties(cli PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOU
 file(GLOB_RECURSE case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.yaml)
 foreach(case_file ${case_files})
   file(RELATIVE_PATH case_name ${PROJECT_SOURCE_DIR}/cases ${case_file})
-  add_test(NAME "case:${case_name}"
-           COMMAND oversea mesh ${case_file} --out ${PROJECT_BINARY_DIR}/case-runs/${case_name})
+  # Cases with a time loop run two steps; the others are meshed.
+  file(STRINGS ${case_file} time_section REGEX "^time:")
+  if(time_section)
+    add_test(NAME "case:${case_name}"
+             COMMAND oversea run ${case_file} --out ${PROJECT_BINARY_DIR}/case-runs/${case_name}
+                     --set time.steps=2)
+  else()
+    add_test(NAME "case:${case_name}"
+             COMMAND oversea mesh ${case_file} --out ${PROJECT_BINARY_DIR}/case-runs/${case_name})
+  endif()
   set_tests_properties("case:${case_name}" PROPERTIES LABELS "cases" TIMEOUT 600)
 endforeach()
+
+# The flow solver against published data, at a resolution CI can afford, and
+# 1 vs 2 ranks. The full-resolution cases carry the label `long`.
+add_test(NAME flow-verification COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(flow-verification PROPERTIES LABELS "verification" ENVIRONMENT "${cli_env}" TIMEOUT 900)
+add_test(NAME flow-verification-long COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow_long
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(flow-verification-long PROPERTIES LABELS "long" ENVIRONMENT "${cli_env}" TIMEOUT 7200)

@@ -182,7 +182,7 @@ class CliTest(unittest.TestCase):
         out = self.tmp / "out"
         r = run("run", self.write_case(SPHERE_CASE), "--out", out)
         self.assertEqual(r.returncode, 0, r.stderr)
-        self.assertIn("none", self.summary(out)["solver"])
+        self.assertIn("no flow section", self.summary(out)["solver"])
 
     def test_default_output_directory_is_out_slash_case_name(self):
         r = run("mesh", self.write_case(SPHERE_CASE), cwd=self.tmp)

@@ -4,14 +4,12 @@
 #include <gtest/gtest.h>
 #include <mpi.h>
 
-#include <cstdlib>
+#include "core/Communicator.hpp"
 
 int main(int argc, char** argv) {
-  // Singleton start-up of OpenMPI costs ~0.45 s without these; ctest cannot
-  // set them reliably for discovered tests in CMake 3.25.
-  setenv("OMPI_MCA_pml", "ob1", 0);
-  setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
-  MPI_Init(&argc, &argv);
+  // MpiSession gives singletons fast start-up and a private session directory
+  // (ctest runs many test processes at once).
+  oversea::MpiSession mpi(&argc, &argv);
   ::testing::InitGoogleTest(&argc, argv);
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
@@ -23,6 +21,5 @@ int main(int argc, char** argv) {
   const int result = RUN_ALL_TESTS();
   int worst = 0;
   MPI_Allreduce(&result, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-  MPI_Finalize();
   return worst;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/Error.hpp"
 #include "core/Json.hpp"
 
 namespace oversea {
@@ -40,6 +41,36 @@ TEST(Json, IndentedOutputNests) {
   j["grids"]["sphere"]["cells"] = 10;
   EXPECT_EQ(j.dump(2),
             "{\n  \"grids\": {\n    \"sphere\": {\n      \"cells\": 10\n    }\n  }\n}\n");
+}
+
+}  // namespace
+}  // namespace oversea
+
+namespace oversea {
+namespace {
+
+TEST(JsonParse, ReadsWhatDumpWrites) {
+  Json j = Json::object();
+  j["name"] = "ghia \"1982\"";
+  j["values"] = Json::array();
+  j["values"].push_back(1.5);
+  j["values"].push_back(-2e-3);
+  j["nested"]["ok"] = true;
+  const Json back = Json::parse(j.dump(2), "test.json");
+  EXPECT_EQ(back.dump(0), j.dump(0));
+  EXPECT_EQ(back.at("name").string(), "ghia \"1982\"");
+  EXPECT_DOUBLE_EQ(back.at("values").array_items()[1].number(), -2e-3);
+}
+
+TEST(JsonParse, SyntaxErrorNamesSourceAndLine) {
+  try {
+    Json::parse("{\n  \"a\": [1, 2,\n  \"b\" 3\n}", "ref.json");
+    FAIL() << "expected an error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ref.json:3:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Json::parse("{} extra", "x.json"), InputError);
+  EXPECT_THROW(Json::parse("{\"a\": 1}", "x.json").at("b"), InputError);
 }
 
 }  // namespace

@@ -1,0 +1,134 @@
+#include "flow/FlowBoundary.hpp"
+
+#include "core/Error.hpp"
+
+namespace oversea {
+namespace {
+
+void set_patch(ScalarField& phi, Index p, BcKind kind, Real value) {
+  PatchBc& bc = phi.bcs[p];
+  bc.kind = kind;
+  std::fill(bc.value.begin(), bc.value.end(), value);
+}
+
+// No-slip wall moving with a fixed velocity (a lid); p zero-gradient.
+class Wall final : public FlowBoundary {
+ public:
+  explicit Wall(const Vec3& velocity) : m_velocity(velocity) {}
+  void update(const FvGeometry&, Index p, FlowState& s) const override {
+    for (int i = 0; i < 3; ++i)
+      set_patch(s.velocity[i], p, BcKind::fixed_value, m_velocity[i]);
+    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
+  }
+
+ private:
+  Vec3 m_velocity;
+};
+
+// Fixed velocity inflow; p zero-gradient.
+class VelocityInlet final : public FlowBoundary {
+ public:
+  explicit VelocityInlet(const Vec3& velocity) : m_velocity(velocity) {}
+  void update(const FvGeometry&, Index p, FlowState& s) const override {
+    for (int i = 0; i < 3; ++i)
+      set_patch(s.velocity[i], p, BcKind::fixed_value, m_velocity[i]);
+    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
+  }
+
+ private:
+  Vec3 m_velocity;
+};
+
+// Fixed static pressure; velocity zero-gradient (backflow takes the cell value).
+class PressureOutlet final : public FlowBoundary {
+ public:
+  explicit PressureOutlet(Real pressure) : m_pressure(pressure) {}
+  void update(const FvGeometry&, Index p, FlowState& s) const override {
+    for (int i = 0; i < 3; ++i)
+      set_patch(s.velocity[i], p, BcKind::fixed_gradient, 0.0);
+    set_patch(s.pressure, p, BcKind::fixed_value, m_pressure);
+  }
+  bool fixes_pressure() const override { return true; }
+  bool fixes_flux() const override { return false; }
+
+ private:
+  Real m_pressure;
+};
+
+// Slip / symmetry: no normal velocity, tangential components zero-gradient,
+// p zero-gradient. Component i of u_f = u_P − (u_P·n)n is
+// (1 − n_i²)·u_P,i − n_i Σ_{j≠i} n_j u_P,j: implicit in u_P,i, the coupling to
+// the other components lagged (exact for planes aligned with the axes).
+class Slip final : public FlowBoundary {
+ public:
+  void update(const FvGeometry& g, Index p, FlowState& s) const override {
+    const Patch& patch = g.patches[p];
+    for (int i = 0; i < 3; ++i) {
+      PatchBc& bc = s.velocity[i].bcs[p];
+      bc.kind = BcKind::linear;
+      bc.internal.resize(bc.value.size());
+    }
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index o = g.owner[f], k = f - patch.first_face;
+      const Vec3 n = g.area[f] / g.area_magnitude[f];
+      const Vec3 u(s.velocity[0].cells[o], s.velocity[1].cells[o], s.velocity[2].cells[o]);
+      for (int i = 0; i < 3; ++i) {
+        PatchBc& bc = s.velocity[i].bcs[p];
+        bc.internal[k] = 1.0 - n[i] * n[i];
+        bc.value[k] = -n[i] * (u.dot(n) - n[i] * u[i]);
+      }
+    }
+    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
+  }
+};
+
+// Far field: inflow faces (free stream entering) take the free-stream velocity
+// with p zero-gradient; outflow faces have velocity zero-gradient and p fixed
+// at the reference, decided per face by the sign of u∞·S.
+class FarField final : public FlowBoundary {
+ public:
+  FarField(const Vec3& free_stream, Real pressure)
+      : m_free_stream(free_stream), m_pressure(pressure) {}
+  void update(const FvGeometry& g, Index p, FlowState& s) const override {
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index k = f - patch.first_face;
+      const bool inflow = m_free_stream.dot(g.area[f]) < 0;
+      for (int i = 0; i < 3; ++i) {
+        s.velocity[i].bcs[p].kind = inflow ? BcKind::fixed_value : BcKind::fixed_gradient;
+        s.velocity[i].bcs[p].value[k] = inflow ? m_free_stream[i] : 0.0;
+      }
+      s.pressure.bcs[p].kind = inflow ? BcKind::fixed_gradient : BcKind::fixed_value;
+      s.pressure.bcs[p].value[k] = inflow ? 0.0 : m_pressure;
+    }
+  }
+  bool fixes_pressure() const override { return m_free_stream.squaredNorm() > 0; }
+  bool fixes_flux() const override { return false; }
+
+ private:
+  Vec3 m_free_stream;
+  Real m_pressure;
+};
+
+}  // namespace
+
+std::unique_ptr<FlowBoundary> make_flow_boundary(const std::string& type,
+                                                 const std::optional<Vec3>& velocity,
+                                                 const std::optional<Real>& pressure,
+                                                 const Vec3& free_stream,
+                                                 const std::string& where) {
+  if (type == "wall")
+    return std::make_unique<Wall>(velocity.value_or(Vec3::Zero()));
+  if (type == "inlet")
+    return std::make_unique<VelocityInlet>(velocity.value_or(free_stream));
+  if (type == "outlet" || type == "opening")
+    return std::make_unique<PressureOutlet>(pressure.value_or(0.0));
+  if (type == "slip" || type == "symmetry" || type == "empty")
+    return std::make_unique<Slip>();
+  if (type == "far-field")
+    return std::make_unique<FarField>(free_stream, pressure.value_or(0.0));
+  throw InputError(where + ": boundary type '" + type +
+                   "' is not available to the flow solver in this version");
+}
+
+}  // namespace oversea

@@ -1,0 +1,47 @@
+#pragma once
+// Boundary conditions of the incompressible flow, one small class per boundary
+// type of a patch. Each sets, before every momentum and pressure assembly, the
+// scalar conditions of the three velocity components and of the pressure on
+// its patch (fv::PatchBc), from its own data and the current solution.
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <optional>
+
+#include "fv/ScalarField.hpp"
+
+namespace oversea {
+
+/// The flow state a boundary condition may look at.
+struct FlowState {
+  std::array<ScalarField, 3> velocity;
+  ScalarField pressure;    ///< kinematic pressure p/ρ [m²/s²]
+  std::vector<Real> flux;  ///< volume flux per face [m³/s]
+};
+
+/// One patch's flow boundary condition.
+class FlowBoundary {
+ public:
+  virtual ~FlowBoundary() = default;
+  /// Sets velocity and pressure conditions of patch `p` from the state.
+  virtual void update(const FvGeometry& g, Index p, FlowState& state) const = 0;
+  /// Whether the pressure is fixed here (else the level needs a reference).
+  virtual bool fixes_pressure() const { return false; }
+  /// Whether the boundary flux is set by the velocity condition (walls,
+  /// inlets) rather than by the pressure solution.
+  virtual bool fixes_flux() const { return true; }
+};
+
+/// Builds the condition of a patch of boundary type `type` (the names of
+/// sim's boundary_types()), with an optional wall/inlet velocity and outlet
+/// kinematic pressure; inlets and the far field default to `free_stream`.
+/// Throws InputError naming `where` for a type the flow cannot use.
+std::unique_ptr<FlowBoundary> make_flow_boundary(const std::string& type,
+                                                 const std::optional<Vec3>& velocity,
+                                                 const std::optional<Real>& pressure,
+                                                 const Vec3& free_stream, const std::string& where);
+
+}  // namespace oversea

@@ -1,0 +1,36 @@
+#pragma once
+// Options of the incompressible pressure–velocity solver, read from the case's
+// `flow` and `solver` sections.
+
+#include <string>
+
+#include "fv/Gradient.hpp"
+#include "fv/Operators.hpp"
+
+namespace oversea {
+
+/// Numerical options of PIMPLE/SIMPLE.
+struct PimpleOptions {
+  bool steady = false;  ///< SIMPLE (no time term) or transient PIMPLE
+  TimeScheme time_scheme = TimeScheme::bdf2;
+  ConvectionScheme convection = ConvectionScheme::linear_upwind;
+  GradientScheme gradient = GradientScheme::least_squares;
+  int outer_iterations = 3;     ///< per time step (transient)
+  int pressure_correctors = 2;  ///< pressure solves per outer iteration
+  int non_orthogonal_correctors = 0;
+  bool momentum_predictor = true;
+  Real velocity_relaxation = 1.0;  ///< implicit, on the momentum matrix
+  Real pressure_relaxation = 1.0;  ///< explicit, on p after each outer iteration
+  Real outer_tolerance = 1e-6;     ///< stop outer iterations when all residuals are below it
+  /// Velocity components solved; a 2-D case (one cell thick between `empty`
+  /// patches) leaves the out-of-plane one at zero, as OpenFOAM does.
+  bool solve_component[3] = {true, true, true};
+};
+
+/// Physical properties (kinematic: the solver works with p/ρ).
+struct FluidProperties {
+  Real density = 1.0;               ///< ρ [kg/m³], for forces
+  Real kinematic_viscosity = 1e-6;  ///< ν [m²/s]
+};
+
+}  // namespace oversea

@@ -1,0 +1,410 @@
+#include "flow/PimpleSolver.hpp"
+
+#include <cmath>
+
+#include "core/Error.hpp"
+#include "mesh/HaloExchange.hpp"
+
+namespace oversea {
+namespace {
+
+// OpenFOAM's scale-free residual: Σ|b − Ax| / Σ(|Ax − Ax̄| + |b − Ax̄|), with x̄ the
+// mean of x; 1 at a start from nothing, 0 at convergence.
+Real normalised_residual(const Communicator& comm, const FvGeometry& g, const FaceMatrix& m,
+                         const std::vector<Real>& x) {
+  const std::vector<Real> offdiag = off_diagonal_product(g, m, x);
+  std::vector<Real> row_sum(m.diagonal);
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    row_sum[g.owner[f]] += m.upper[f];
+    if (g.neighbour[f] < g.n_owned_cells)
+      row_sum[g.neighbour[f]] += m.lower[f];
+  }
+  Real sum_x = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    sum_x += x[c];
+  const Real mean =
+      comm.sum(sum_x) / static_cast<Real>(comm.sum(static_cast<std::int64_t>(g.n_owned_cells)));
+  Real res = 0, norm = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    const Real ax = m.diagonal[c] * x[c] + offdiag[c];
+    const Real ax_mean = row_sum[c] * mean;
+    res += std::abs(m.source[c] - ax);
+    norm += std::abs(ax - ax_mean) + std::abs(m.source[c] - ax_mean);
+  }
+  return comm.sum(res) / (comm.sum(norm) + 1e-20);
+}
+
+Real face_interpolate(const FvGeometry& g, const std::vector<Real>& v, Index f) {
+  return g.weight[f] * v[g.owner[f]] + (1 - g.weight[f]) * v[g.neighbour[f]];
+}
+
+}  // namespace
+
+PimpleSolver::PimpleSolver(const Communicator& comm, const LocalMesh& mesh,
+                           const PimpleOptions& options, const FluidProperties& fluid,
+                           std::vector<std::unique_ptr<FlowBoundary>> boundaries,
+                           ScalarSolver momentum_solver, ScalarSolver pressure_solver)
+    : m_comm(comm),
+      m_mesh(mesh),
+      m_geometry(make_fv_geometry(mesh)),
+      m_options(options),
+      m_fluid(fluid),
+      m_boundaries(std::move(boundaries)),
+      m_momentum_solver(std::move(momentum_solver)),
+      m_pressure_solver(std::move(pressure_solver)),
+      m_ls(make_least_squares_weights(m_geometry)) {
+  if (m_boundaries.size() != m_geometry.patches.size()) {
+    throw std::logic_error("PimpleSolver: one boundary condition per patch is required");
+  }
+  bool fixed = false;
+  for (const auto& b : m_boundaries)
+    fixed = fixed || b->fixes_pressure();
+  // Every rank must agree, or the reference would be set on some ranks only.
+  m_needs_reference = m_comm.max(fixed ? 1.0 : 0.0) == 0.0;
+  for (Index c = 0; c < mesh.topology.n_owned_cells; ++c) {
+    if (mesh.topology.cell_global_ids[c] == 0)
+      m_reference_cell = c;
+  }
+  initialise(Vec3::Zero(), 0.0);
+}
+
+void PimpleSolver::initialise(const Vec3& velocity, Real pressure) {
+  initialise([&](const Vec3&) { return velocity; }, [&](const Vec3&) { return pressure; });
+}
+
+void PimpleSolver::initialise(const std::function<Vec3(const Vec3&)>& velocity,
+                              const std::function<Real(const Vec3&)>& pressure) {
+  const FvGeometry& g = m_geometry;
+  for (int i = 0; i < 3; ++i)
+    m_state.velocity[i] = ScalarField::uniform(g, 0.0);
+  m_state.pressure = ScalarField::uniform(g, 0.0);
+  for (Index c = 0; c < g.n_cells; ++c) {
+    const Vec3 u = velocity(g.cell_centre[c]);
+    for (int i = 0; i < 3; ++i)
+      m_state.velocity[i].cells[c] = u[i];
+    m_state.pressure.cells[c] = pressure(g.cell_centre[c]);
+  }
+  update_boundaries();
+  m_state.flux.assign(g.n_faces, 0.0);
+  for (Index f = 0; f < g.n_faces; ++f) {
+    Vec3 uf;
+    for (int i = 0; i < 3; ++i) {
+      uf[i] = f < g.n_internal_faces ? face_interpolate(g, m_state.velocity[i].cells, f)
+                                     : m_state.velocity[i].boundary[g.boundary_index(f)];
+    }
+    m_state.flux[f] = uf.dot(g.area[f]);
+  }
+  for (int i = 0; i < 3; ++i)
+    m_old[i] = m_old_old[i] = m_state.velocity[i].cells;
+  m_old_flux = m_old_old_flux = m_state.flux;
+  m_steps_taken = 0;
+}
+
+Vec3 PimpleSolver::velocity(Index c) const {
+  return {m_state.velocity[0].cells[c], m_state.velocity[1].cells[c], m_state.velocity[2].cells[c]};
+}
+
+void PimpleSolver::update_boundaries() {
+  for (Index p = 0; p < static_cast<Index>(m_boundaries.size()); ++p) {
+    m_boundaries[p]->update(m_geometry, p, m_state);
+  }
+  for (int i = 0; i < 3; ++i)
+    update_boundary_values(m_geometry, m_state.velocity[i]);
+  update_boundary_values(m_geometry, m_state.pressure);
+}
+
+void PimpleSolver::exchange(std::vector<Real>& v) const {
+  exchange_halo(m_comm, m_mesh.halo, v, 1);
+}
+
+void PimpleSolver::exchange(std::vector<Vec3>& v) const {
+  // Vec3 is three contiguous doubles (Eigen, no padding for fixed size 3).
+  exchange_halo(m_comm, m_mesh.halo, std::span<Real>(v.data()->data(), 3 * v.size()), 3);
+}
+
+std::vector<Vec3> PimpleSolver::pressure_gradient() {
+  update_boundary_values(m_geometry, m_state.pressure);
+  std::vector<Vec3> grad = gradient(m_geometry, m_state.pressure, m_options.gradient, m_ls);
+  exchange(grad);
+  return grad;
+}
+
+OuterIterationReport PimpleSolver::step(Real dt) {
+  const bool transient = !m_options.steady;
+  if (transient && !(dt > 0))
+    throw InputError("time step must be > 0, got " + std::to_string(dt));
+  OuterIterationReport report;
+  if (transient) {
+    m_old_old = m_old;
+    m_old_old_flux = m_old_flux;
+    for (int i = 0; i < 3; ++i)
+      m_old[i] = m_state.velocity[i].cells;
+    m_old_flux = m_state.flux;
+    int velocity_iterations = 0, pressure_iterations = 0;
+    for (int k = 0; k < m_options.outer_iterations; ++k) {
+      report = outer_iteration(dt, true);
+      velocity_iterations += report.velocity_iterations;
+      pressure_iterations += report.pressure_iterations;
+      report.velocity_iterations = velocity_iterations;
+      report.pressure_iterations = pressure_iterations;
+      const Real worst = std::max({report.velocity_residual[0], report.velocity_residual[1],
+                                   report.velocity_residual[2], report.pressure_residual});
+      if (k > 0 && worst < m_options.outer_tolerance)
+        break;
+    }
+  } else {
+    report = outer_iteration(dt, false);
+  }
+  ++m_steps_taken;
+  return report;
+}
+
+OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
+  const FvGeometry& g = m_geometry;
+  const Index n = g.n_owned_cells;
+  OuterIterationReport report;
+  // BDF2 needs two old levels: the first step is Euler.
+  const TimeScheme scheme = (m_options.time_scheme == TimeScheme::bdf2 && m_steps_taken == 0)
+                                ? TimeScheme::euler
+                                : m_options.time_scheme;
+  const Real alpha_u = m_options.velocity_relaxation;
+  update_boundaries();
+  std::vector<Vec3> grad_p = pressure_gradient();
+
+  const std::vector<Real> nu(g.n_faces, m_fluid.kinematic_viscosity);
+  std::array<FaceMatrix, 3> momentum;
+  std::array<std::vector<Real>, 3> previous;  // velocity before this iteration
+  for (int i = 0; i < 3; ++i) {
+    ScalarField& u = m_state.velocity[i];
+    previous[i] = u.cells;
+    std::vector<Vec3> grad_u = gradient(g, u, m_options.gradient, m_ls);
+    if (m_options.convection == ConvectionScheme::high_resolution)
+      limit_gradient(g, u, grad_u);
+    exchange(grad_u);
+    FaceMatrix m(n, g.n_internal_faces);
+    if (transient)
+      add_time_derivative(g, dt, scheme, m_old[i], m_old_old[i], m);
+    add_convection(g, m_state.flux, m_options.convection, u, grad_u, m);
+    add_diffusion(g, nu, u, grad_u, m);
+    if (m_body_force) {
+      for (Index c = 0; c < n; ++c)
+        m.source[c] += g.volume[c] * m_body_force(g.cell_centre[c])[i];
+    }
+    // Implicit under-relaxation (Patankar): A/α, with the difference moved to b.
+    if (alpha_u < 1.0) {
+      for (Index c = 0; c < n; ++c) {
+        const Real a = m.diagonal[c] / alpha_u;
+        m.source[c] += (a - m.diagonal[c]) * u.cells[c];
+        m.diagonal[c] = a;
+      }
+    }
+    momentum[i] = std::move(m);
+  }
+  for (int i = 0; i < 3; ++i) {
+    FaceMatrix with_pressure = momentum[i];
+    for (Index c = 0; c < n; ++c)
+      with_pressure.source[c] -= g.volume[c] * grad_p[c][i];
+    if (!m_options.solve_component[i])
+      continue;
+    report.velocity_residual[i] =
+        normalised_residual(m_comm, g, with_pressure, m_state.velocity[i].cells);
+    if (m_options.momentum_predictor) {
+      report.velocity_iterations += m_momentum_solver(with_pressure, m_state.velocity[i].cells);
+    }
+  }
+
+  // V/A per cell: the same for all components (their diagonals differ only in
+  // boundary terms that are identical for every component here).
+  std::vector<Real> r_a(g.n_cells, 0.0);
+  for (Index c = 0; c < n; ++c)
+    r_a[c] = g.volume[c] / momentum[0].diagonal[c];
+  exchange(r_a);
+  std::array<std::vector<Real>, 3> h_by_a;
+  for (int i = 0; i < 3; ++i) {
+    const std::vector<Real> offdiag =
+        off_diagonal_product(g, momentum[i], m_state.velocity[i].cells);
+    h_by_a[i].assign(g.n_cells, 0.0);
+    for (Index c = 0; c < n; ++c) {
+      h_by_a[i][c] = (momentum[i].source[c] - offdiag[c]) / momentum[i].diagonal[c];
+    }
+    exchange(h_by_a[i]);
+  }
+  for (int i = 0; i < 3; ++i)
+    update_boundary_values(g, m_state.velocity[i]);
+
+  // Predicted face flux φ* = (H/A)_f·S_f + corrections that keep it independent
+  // of Δt and of the relaxation factor at convergence.
+  std::vector<Real> flux_star(g.n_faces, 0.0);
+  const std::vector<Real> previous_flux = m_state.flux;
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    Vec3 hf;
+    for (int i = 0; i < 3; ++i)
+      hf[i] = face_interpolate(g, h_by_a[i], f);
+    Real phi = hf.dot(g.area[f]);
+    const Real raf = face_interpolate(g, r_a, f);
+    if (transient) {
+      auto face_velocity_flux = [&](const std::array<std::vector<Real>, 3>& u) {
+        Vec3 uf;
+        for (int i = 0; i < 3; ++i)
+          uf[i] = face_interpolate(g, u[i], f);
+        return uf.dot(g.area[f]);
+      };
+      const Real correction0 = m_old_flux[f] - face_velocity_flux(m_old);
+      Real ddt = correction0 / dt;
+      if (scheme == TimeScheme::bdf2) {
+        ddt = (2.0 * correction0 - 0.5 * (m_old_old_flux[f] - face_velocity_flux(m_old_old))) / dt;
+      }
+      phi += raf * ddt;
+    }
+    if (alpha_u < 1.0) {
+      Vec3 uf;
+      for (int i = 0; i < 3; ++i)
+        uf[i] = face_interpolate(g, previous[i], f);
+      phi += (1.0 - alpha_u) * (previous_flux[f] - uf.dot(g.area[f]));
+    }
+    flux_star[f] = phi;
+  }
+  for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index b = g.boundary_index(f);
+      Vec3 uf;
+      if (m_state.velocity[0].bcs[p].kind != BcKind::fixed_gradient) {
+        for (int i = 0; i < 3; ++i)
+          uf[i] = m_state.velocity[i].boundary[b];
+      } else {
+        for (int i = 0; i < 3; ++i)
+          uf[i] = h_by_a[i][g.owner[f]];
+      }
+      flux_star[f] = uf.dot(g.area[f]);
+    }
+  }
+
+  std::vector<Real> r_a_face(g.n_faces);
+  for (Index f = 0; f < g.n_faces; ++f) {
+    r_a_face[f] = f < g.n_internal_faces ? face_interpolate(g, r_a, f) : r_a[g.owner[f]];
+  }
+  ScalarField& p = m_state.pressure;
+  const std::vector<Real> p_before = p.cells;
+  for (int corrector = 0; corrector < m_options.pressure_correctors; ++corrector) {
+    for (int nonorth = 0; nonorth <= m_options.non_orthogonal_correctors; ++nonorth) {
+      FaceMatrix pm(n, g.n_internal_faces);
+      add_diffusion(g, r_a_face, p, grad_p, pm);
+      for (Index f = 0; f < g.n_internal_faces; ++f) {
+        pm.source[g.owner[f]] -= flux_star[f];
+        if (g.neighbour[f] < n)
+          pm.source[g.neighbour[f]] += flux_star[f];
+      }
+      for (Index f = g.n_internal_faces; f < g.n_faces; ++f)
+        pm.source[g.owner[f]] -= flux_star[f];
+      if (m_needs_reference && m_reference_cell >= 0) {
+        // Fix the pressure level near zero at the reference cell (OpenFOAM's
+        // setReference with p_ref = 0: the source term p_ref·a_P vanishes).
+        pm.diagonal[m_reference_cell] *= 2.0;
+      }
+      if (corrector == 0 && nonorth == 0) {
+        report.pressure_residual = normalised_residual(m_comm, g, pm, p.cells);
+      }
+      report.pressure_iterations += m_pressure_solver(pm, p.cells);
+      update_boundary_values(g, p);
+      grad_p = pressure_gradient();
+      // Conservative flux from the pressure solution: Σ_f φ_f = 0 per cell to
+      // solver tolerance.
+      for (Index f = 0; f < g.n_internal_faces; ++f) {
+        const Index o = g.owner[f], nb = g.neighbour[f];
+        const Vec3 face_grad = g.weight[f] * grad_p[o] + (1 - g.weight[f]) * grad_p[nb];
+        m_state.flux[f] =
+            flux_star[f] - r_a_face[f] * (g.diffusion_coefficient[f] * (p.cells[nb] - p.cells[o]) +
+                                          g.non_orthogonal[f].dot(face_grad));
+      }
+      for (Index pi = 0; pi < static_cast<Index>(g.patches.size()); ++pi) {
+        const Patch& patch = g.patches[pi];
+        for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+          m_state.flux[f] = flux_star[f];
+          if (p.bcs[pi].kind == BcKind::fixed_value) {
+            m_state.flux[f] -= r_a_face[f] * g.diffusion_coefficient[f] *
+                               (p.boundary[g.boundary_index(f)] - p.cells[g.owner[f]]);
+          }
+        }
+      }
+    }
+    // Velocity from the corrected pressure.
+    correct_velocity(h_by_a, r_a, grad_p);
+  }
+  if (m_options.pressure_relaxation < 1.0) {
+    const Real a = m_options.pressure_relaxation;
+    for (Index c = 0; c < g.n_cells; ++c)
+      p.cells[c] = p_before[c] + a * (p.cells[c] - p_before[c]);
+    grad_p = pressure_gradient();
+    correct_velocity(h_by_a, r_a, grad_p);
+  }
+  update_boundaries();
+
+  Real imbalance = 0, total = 0;
+  std::vector<Real> net(n, 0.0);
+  for (Index f = 0; f < g.n_faces; ++f) {
+    net[g.owner[f]] += m_state.flux[f];
+    if (f < g.n_internal_faces && g.neighbour[f] < n)
+      net[g.neighbour[f]] -= m_state.flux[f];
+    if (g.owner[f] < n)
+      total += std::abs(m_state.flux[f]);
+  }
+  for (Index c = 0; c < n; ++c)
+    imbalance += std::abs(net[c]);
+  report.continuity_error = sum_over_ranks(imbalance) / (sum_over_ranks(total) + 1e-300);
+
+  for (int i = 0; i < 3; ++i) {
+    for (Index c = 0; c < n; ++c) {
+      if (!std::isfinite(m_state.velocity[i].cells[c]) || !std::isfinite(p.cells[c])) {
+        const Vec3& x = g.cell_centre[c];
+        throw NumericalError("non-finite " +
+                             std::string(std::isfinite(p.cells[c]) ? "velocity" : "pressure") +
+                             " in cell " + std::to_string(m_mesh.topology.cell_global_ids[c]) +
+                             " at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
+                             std::to_string(x.z()) + ")");
+      }
+    }
+  }
+  return report;
+}
+
+void PimpleSolver::correct_velocity(const std::array<std::vector<Real>, 3>& h_by_a,
+                                    const std::vector<Real>& r_a, const std::vector<Vec3>& grad_p) {
+  for (int i = 0; i < 3; ++i) {
+    std::vector<Real>& u = m_state.velocity[i].cells;
+    if (!m_options.solve_component[i]) {
+      std::fill(u.begin(), u.end(), 0.0);
+      continue;
+    }
+    for (Index c = 0; c < m_geometry.n_owned_cells; ++c)
+      u[c] = h_by_a[i][c] - r_a[c] * grad_p[c][i];
+    exchange(u);
+  }
+}
+
+void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const {
+  const FvGeometry& g = m_geometry;
+  const Patch& patch = g.patches[p];
+  Vec3 fp = Vec3::Zero(), fv = Vec3::Zero();
+  for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+    const Index o = g.owner[f];
+    const Index b = g.boundary_index(f);
+    // S_f points out of the fluid, into the body: the pressure pushes along it.
+    fp += m_state.pressure.boundary[b] * g.area[f];
+    const Vec3 n = g.area[f] / g.area_magnitude[f];
+    Vec3 du;
+    for (int i = 0; i < 3; ++i)
+      du[i] = m_state.velocity[i].cells[o] - m_state.velocity[i].boundary[b];
+    du -= du.dot(n) * n;
+    const Real dn = std::abs(g.delta[f].dot(n));
+    fv += m_fluid.kinematic_viscosity * du / dn * g.area_magnitude[f];
+  }
+  for (int i = 0; i < 3; ++i) {
+    fp[i] = m_comm.sum(fp[i]);
+    fv[i] = m_comm.sum(fv[i]);
+  }
+  pressure_force = m_fluid.density * fp;
+  viscous_force = m_fluid.density * fv;
+}
+
+}  // namespace oversea

@@ -1,0 +1,100 @@
+#pragma once
+// Segregated incompressible Navier–Stokes on one rank's part of a grid:
+// momentum predictor, pressure correction(s) with Rhie–Chow face fluxes, in
+// SIMPLE (steady) or PIMPLE (transient, BDF2 or Euler) form.
+//
+// Rhie–Chow: the face flux is the interpolated H/A velocity minus the face
+// pressure gradient times the interpolated V/A, so pressure checkerboards are
+// coupled through compact face differences. Two corrections make the converged
+// flux independent of the numerics: a time-step term (the old flux minus the
+// interpolated old velocity, as OpenFOAM's ddtCorr) and, for under-relaxed
+// SIMPLE, Majumdar's (1988) relaxation term.
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "core/Communicator.hpp"
+#include "flow/FlowBoundary.hpp"
+#include "flow/PimpleOptions.hpp"
+#include "mesh/Partition.hpp"
+
+namespace oversea {
+
+/// What one linear solve reports.
+struct LinearSolveReport {
+  int iterations = 0;
+  Real initial_residual = 0;  ///< normalised as OpenFOAM does (scale-free)
+};
+
+/// Solves `m` for x (owned and ghost entries in, owned and ghost entries out).
+using ScalarSolver = std::function<int(const FaceMatrix& m, std::vector<Real>& x)>;
+
+/// Residuals and work of one outer iteration.
+struct OuterIterationReport {
+  Real velocity_residual[3] = {0, 0, 0};
+  Real pressure_residual = 0;
+  Real continuity_error = 0;    ///< Σ_cells |Σ_f φ_f| over Σ_faces |φ_f| (scale-free)
+  int velocity_iterations = 0;  ///< linear iterations of the whole step
+  int pressure_iterations = 0;  ///< linear iterations of the whole step
+};
+
+/// The pressure–velocity solver of one grid.
+class PimpleSolver {
+ public:
+  /// `boundaries` holds one condition per patch of the mesh. The solvers are
+  /// called for the momentum components and for the pressure.
+  PimpleSolver(const Communicator& comm, const LocalMesh& mesh, const PimpleOptions& options,
+               const FluidProperties& fluid, std::vector<std::unique_ptr<FlowBoundary>> boundaries,
+               ScalarSolver momentum_solver, ScalarSolver pressure_solver);
+
+  /// Sets a uniform initial state (velocity, kinematic pressure) and fluxes.
+  void initialise(const Vec3& velocity, Real pressure);
+  /// Sets the initial state from functions of position (manufactured solutions,
+  /// Taylor–Green).
+  void initialise(const std::function<Vec3(const Vec3&)>& velocity,
+                  const std::function<Real(const Vec3&)>& pressure);
+  /// A body-force source per unit mass, evaluated at cell centroids [m/s²].
+  void set_body_force(std::function<Vec3(const Vec3&)> force) { m_body_force = std::move(force); }
+
+  /// Advances one time step of size dt (transient) and returns the last outer
+  /// iteration's report; steady mode ignores dt and does one SIMPLE iteration.
+  OuterIterationReport step(Real dt);
+
+  const FlowState& state() const { return m_state; }
+  const FvGeometry& geometry() const { return m_geometry; }
+  /// Velocity of owned and ghost cells.
+  Vec3 velocity(Index cell) const;
+
+  /// Pressure and viscous force on patch p, ρ·∫(−p n + ν ∂u/∂n) dA in the
+  /// mesh's axes, summed over ranks [N].
+  void patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const;
+
+ private:
+  const Communicator& m_comm;
+  const LocalMesh& m_mesh;
+  FvGeometry m_geometry;
+  PimpleOptions m_options;
+  FluidProperties m_fluid;
+  std::vector<std::unique_ptr<FlowBoundary>> m_boundaries;
+  ScalarSolver m_momentum_solver, m_pressure_solver;
+  LeastSquaresWeights m_ls;
+  FlowState m_state;
+  std::array<std::vector<Real>, 3> m_old, m_old_old;  // velocity at previous steps
+  std::vector<Real> m_old_flux, m_old_old_flux;
+  int m_steps_taken = 0;
+  bool m_needs_reference = true;
+  Index m_reference_cell = -1;  // owned cell holding global id 0 of this grid, or −1
+  std::function<Vec3(const Vec3&)> m_body_force;
+
+  void update_boundaries();
+  void exchange(std::vector<Real>& cell_values) const;
+  void exchange(std::vector<Vec3>& cell_vectors) const;
+  std::vector<Vec3> pressure_gradient();
+  OuterIterationReport outer_iteration(Real dt, bool transient);
+  void correct_velocity(const std::array<std::vector<Real>, 3>& h_by_a,
+                        const std::vector<Real>& r_a, const std::vector<Vec3>& grad_p);
+  Real sum_over_ranks(Real value) const { return m_comm.sum(value); }
+};
+
+}  // namespace oversea

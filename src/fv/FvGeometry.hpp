@@ -1,0 +1,46 @@
+#pragma once
+// What the finite-volume operators need of a mesh, precomputed once per grid
+// placement: face addressing, area vectors, interpolation weights, and the
+// over-relaxed split of each area vector into an orthogonal part along the
+// centroid line and a non-orthogonal remainder (Jasak 1996, §3.3.1.3).
+
+#include <vector>
+
+#include "mesh/Partition.hpp"
+
+namespace oversea {
+
+/// Face-based geometry of one rank's part of a grid (owned + ghost cells).
+struct FvGeometry {
+  Index n_owned_cells = 0;
+  Index n_cells = 0;
+  Index n_internal_faces = 0;
+  Index n_faces = 0;
+  std::vector<Index> owner, neighbour;  ///< neighbour for internal faces only
+  std::vector<Vec3> area;               ///< S_f, owner → neighbour (outward on boundaries)
+  std::vector<Real> area_magnitude;     ///< |S_f|
+  std::vector<Vec3> face_centre;
+  std::vector<Vec3> cell_centre;
+  std::vector<Real> volume;
+  /// Linear-interpolation weight of the owner: φ_f = w φ_P + (1 − w) φ_N, from
+  /// the distances of the centroids to the face plane.
+  std::vector<Real> weight;
+  /// d_f = C_N − C_P on internal faces, C_f − C_P on boundary faces.
+  std::vector<Vec3> delta;
+  /// |Δ_f| / |d_f| with Δ_f = d_f (S_f·S_f)/(d_f·S_f): the implicit diffusion
+  /// coefficient per unit diffusivity (over-relaxed decomposition).
+  std::vector<Real> diffusion_coefficient;
+  /// k_f = S_f − Δ_f: the non-orthogonal part, treated explicitly.
+  std::vector<Vec3> non_orthogonal;
+  /// First boundary face of each patch and its size, as in the topology.
+  std::vector<Patch> patches;
+
+  /// Boundary face index b ∈ [0, n_faces − n_internal_faces) of face f.
+  Index boundary_index(Index f) const { return f - n_internal_faces; }
+};
+
+/// Builds the FV geometry from a local mesh (geometry already in the frame the
+/// flow is solved in).
+FvGeometry make_fv_geometry(const LocalMesh& mesh);
+
+}  // namespace oversea

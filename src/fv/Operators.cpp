@@ -1,0 +1,144 @@
+#include "fv/Operators.hpp"
+
+#include <algorithm>
+
+#include "core/Error.hpp"
+
+namespace oversea {
+
+ConvectionScheme convection_scheme_from_name(const std::string& name, const std::string& context) {
+  if (name == "upwind")
+    return ConvectionScheme::upwind;
+  if (name == "linear-upwind")
+    return ConvectionScheme::linear_upwind;
+  if (name == "high-resolution")
+    return ConvectionScheme::high_resolution;
+  throw InputError(context + ": unknown convection scheme '" + name +
+                   "'; valid: upwind, linear-upwind, high-resolution");
+}
+
+TimeScheme time_scheme_from_name(const std::string& name, const std::string& context) {
+  if (name == "euler")
+    return TimeScheme::euler;
+  if (name == "bdf2")
+    return TimeScheme::bdf2;
+  throw InputError(context + ": unknown time scheme '" + name + "'; valid: euler, bdf2");
+}
+
+void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const ScalarField& phi,
+                   const std::vector<Vec3>& grad, FaceMatrix& m) {
+  const bool correct = !grad.empty();
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    const Index o = g.owner[f], n = g.neighbour[f];
+    const Real c = gamma[f] * g.diffusion_coefficient[f];
+    const bool own_n = n < g.n_owned_cells;
+    m.diagonal[o] += c;
+    m.upper[f] -= c;
+    if (own_n) {
+      m.diagonal[n] += c;
+      m.lower[f] -= c;
+    }
+    if (correct) {
+      const Vec3 face_grad = g.weight[f] * grad[o] + (1 - g.weight[f]) * grad[n];
+      const Real corr = gamma[f] * g.non_orthogonal[f].dot(face_grad);
+      m.source[o] += corr;
+      if (own_n)
+        m.source[n] -= corr;
+    }
+  }
+  for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
+    const Patch& patch = g.patches[p];
+    const PatchBc& bc = phi.bcs[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index o = g.owner[f];
+      const Real v = bc.value[f - patch.first_face];
+      if (bc.kind == BcKind::fixed_value) {
+        const Real c = gamma[f] * g.diffusion_coefficient[f];
+        m.diagonal[o] += c;
+        m.source[o] += c * v;
+      } else if (bc.kind == BcKind::linear) {
+        // Γ D (φ_f − φ_P) with φ_f = a φ_P + b.
+        const Real c = gamma[f] * g.diffusion_coefficient[f];
+        m.diagonal[o] += c * (1.0 - bc.internal[f - patch.first_face]);
+        m.source[o] += c * v;
+      } else {
+        m.source[o] += gamma[f] * g.area_magnitude[f] * v;
+      }
+    }
+  }
+}
+
+void add_convection(const FvGeometry& g, const std::vector<Real>& flux, ConvectionScheme scheme,
+                    const ScalarField& phi, const std::vector<Vec3>& grad, FaceMatrix& m) {
+  const bool high_order = scheme != ConvectionScheme::upwind;
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    const Index o = g.owner[f], n = g.neighbour[f];
+    const Real F = flux[f];
+    const bool own_n = n < g.n_owned_cells;
+    m.diagonal[o] += std::max(F, 0.0);
+    m.upper[f] += std::min(F, 0.0);
+    if (own_n) {
+      m.diagonal[n] += std::max(-F, 0.0);
+      m.lower[f] += std::min(-F, 0.0);
+    }
+    if (high_order) {
+      const Index u = F >= 0 ? o : n;
+      const Real correction = F * grad[u].dot(g.face_centre[f] - g.cell_centre[u]);
+      m.source[o] -= correction;
+      if (own_n)
+        m.source[n] += correction;
+    }
+  }
+  for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      Real a, b;
+      boundary_value_coefficients(g, phi, p, f, a, b);
+      const Index o = g.owner[f];
+      m.diagonal[o] += flux[f] * a;
+      m.source[o] -= flux[f] * b;
+    }
+  }
+}
+
+Real time_diagonal_factor(Real dt, TimeScheme scheme) {
+  return scheme == TimeScheme::euler ? 1.0 / dt : 1.5 / dt;
+}
+
+void add_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
+                         const std::vector<Real>& old, const std::vector<Real>& old_old,
+                         FaceMatrix& m) {
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    const Real vdt = g.volume[c] / dt;
+    if (scheme == TimeScheme::euler) {
+      m.diagonal[c] += vdt;
+      m.source[c] += vdt * old[c];
+    } else {
+      m.diagonal[c] += 1.5 * vdt;
+      m.source[c] += vdt * (2.0 * old[c] - 0.5 * old_old[c]);
+    }
+  }
+}
+
+std::vector<Real> off_diagonal_product(const FvGeometry& g, const FaceMatrix& m,
+                                       const std::vector<Real>& x) {
+  std::vector<Real> y(g.n_owned_cells, 0.0);
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    const Index o = g.owner[f], n = g.neighbour[f];
+    y[o] += m.upper[f] * x[n];
+    if (n < g.n_owned_cells)
+      y[n] += m.lower[f] * x[o];
+  }
+  for (const ExtraCoupling& e : m.extra)
+    y[e.row] += e.value * x[e.column];
+  return y;
+}
+
+std::vector<Real> residual(const FvGeometry& g, const FaceMatrix& m, const std::vector<Real>& x) {
+  std::vector<Real> r = off_diagonal_product(g, m, x);
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    r[c] = m.source[c] - m.diagonal[c] * x[c] - r[c];
+  return r;
+}
+
+}  // namespace oversea

@@ -1,0 +1,62 @@
+#pragma once
+// Finite-volume terms added into a FaceMatrix (rows of owned cells). Signs:
+// every term is added as it appears on the left of
+//   ∂φ/∂t + ∇·(F φ) − ∇·(Γ ∇φ) = S,
+// so the matrix of a well-posed problem has a positive diagonal.
+
+#include <string>
+#include <vector>
+
+#include "fv/Gradient.hpp"
+#include "linalg/FaceMatrix.hpp"
+
+namespace oversea {
+
+/// Convection discretisation. Higher orders go in by deferred correction: the
+/// matrix is upwind and the difference to the higher-order face value is a
+/// source, so the matrix stays an M-matrix.
+enum class ConvectionScheme {
+  upwind,           ///< first order
+  linear_upwind,    ///< second order: φ_f = φ_U + ∇φ_U·(x_f − x_U)
+  high_resolution,  ///< linear upwind with Barth–Jespersen-limited gradients (bounded)
+};
+
+/// Parses "upwind" / "linear-upwind" / "high-resolution"; throws InputError.
+ConvectionScheme convection_scheme_from_name(const std::string& name, const std::string& context);
+
+/// Time discretisation.
+enum class TimeScheme { euler, bdf2 };
+
+/// Parses "euler" / "bdf2"; throws InputError.
+TimeScheme time_scheme_from_name(const std::string& name, const std::string& context);
+
+/// −∇·(Γ∇φ): implicit orthogonal part, explicit non-orthogonal correction with
+/// the face gradient interpolated from `grad` (may be empty: no correction).
+/// `gamma` holds one diffusivity per face.
+void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const ScalarField& phi,
+                   const std::vector<Vec3>& grad, FaceMatrix& m);
+
+/// ∇·(F φ) with face volume fluxes `flux` (F_f = u_f·S_f, owner → neighbour,
+/// outward on boundaries). `grad` (owned and ghost cells, ghosts exchanged) is
+/// used by the second-order schemes; for high_resolution pass it limited
+/// (limit_gradient) before the exchange, so every rank sees the same values.
+void add_convection(const FvGeometry& g, const std::vector<Real>& flux, ConvectionScheme scheme,
+                    const ScalarField& phi, const std::vector<Vec3>& grad, FaceMatrix& m);
+
+/// ∂φ/∂t with step dt: Euler (φ − φ⁰)/Δt or BDF2 (3φ − 4φ⁰ + φ⁻¹)/(2Δt),
+/// times the cell volume. `old_old` is ignored by Euler.
+void add_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
+                         const std::vector<Real>& old, const std::vector<Real>& old_old,
+                         FaceMatrix& m);
+
+/// Coefficient of φ_P in the time term per unit volume (1/Δt or 3/(2Δt)).
+Real time_diagonal_factor(Real dt, TimeScheme scheme);
+
+/// r = b − A x on owned cells, with x given on owned and ghost cells.
+std::vector<Real> residual(const FvGeometry& g, const FaceMatrix& m, const std::vector<Real>& x);
+
+/// Σ_N a_N x_N (off-diagonal product) on owned cells.
+std::vector<Real> off_diagonal_product(const FvGeometry& g, const FaceMatrix& m,
+                                       const std::vector<Real>& x);
+
+}  // namespace oversea

@@ -1,0 +1,102 @@
+#include "sim/FlowCase.hpp"
+
+#include "core/Error.hpp"
+
+namespace oversea {
+namespace {
+
+LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, LinearSolverOptions o) {
+  if (!s)
+    return o;
+  o.ksp_type = s->optional<std::string>("ksp_type", o.ksp_type);
+  o.pc_type = s->optional<std::string>("pc_type", o.pc_type);
+  o.hypre_type = s->optional<std::string>("hypre_type", o.hypre_type);
+  o.relative_tolerance =
+      s->optional<double>("relative_tolerance", o.relative_tolerance, Range::between(0, 1));
+  o.absolute_tolerance =
+      s->optional<double>("absolute_tolerance", o.absolute_tolerance, Range::non_negative());
+  o.max_iterations = s->optional<int>("max_iterations", o.max_iterations, Range::at_least(1));
+  o.reuse_preconditioner = s->optional<bool>("reuse_preconditioner", o.reuse_preconditioner);
+  s->finish();
+  return o;
+}
+
+}  // namespace
+
+bool has_flow(const CaseSection& root) {
+  return root.has("flow");
+}
+
+FlowCase read_flow_case(const CaseSection& root) {
+  FlowCase c;
+  const CaseSection flow = root.section("flow");
+  c.fluid.density = flow.optional<double>("density", 1.0, Range::positive());
+  // No default: viscosity changes every answer (STYLE.md §8).
+  c.fluid.kinematic_viscosity = flow.required<double>("kinematic_viscosity", Range::positive());
+  c.initial_velocity = flow.optional<Vec3>("initial_velocity", Vec3::Zero());
+  c.free_stream = flow.optional<Vec3>("free_stream", Vec3::Zero());
+  flow.finish();
+
+  const CaseSection time = root.section("time");
+  const std::string mode = time.choice("mode", {"steady", "transient"});
+  c.pimple.steady = mode == "steady";
+  c.steps = time.required<int>("steps", Range::at_least(1));
+  if (!c.pimple.steady) {
+    c.dt = time.required<double>("dt", Range::positive());
+    c.pimple.time_scheme = time_scheme_from_name(time.choice("scheme", {"bdf2", "euler"}, "bdf2"),
+                                                 time.where("scheme"));
+  } else {
+    c.steady_tolerance = time.optional<double>("tolerance", c.steady_tolerance, Range::positive());
+  }
+  time.finish();
+
+  if (auto s = root.optional_section("solver")) {
+    PimpleOptions& p = c.pimple;
+    p.outer_iterations =
+        s->optional<int>("outer_iterations", p.outer_iterations, Range::at_least(1));
+    p.pressure_correctors =
+        s->optional<int>("pressure_correctors", p.pressure_correctors, Range::at_least(1));
+    p.non_orthogonal_correctors = s->optional<int>(
+        "non_orthogonal_correctors", p.non_orthogonal_correctors, Range::non_negative());
+    p.momentum_predictor = s->optional<bool>("momentum_predictor", p.momentum_predictor);
+    const Real default_u = p.steady ? 0.7 : 1.0;
+    const Real default_p = p.steady ? 0.3 : 1.0;
+    p.velocity_relaxation =
+        s->optional<double>("velocity_relaxation", default_u, Range::between(0.01, 1));
+    p.pressure_relaxation =
+        s->optional<double>("pressure_relaxation", default_p, Range::between(0.01, 1));
+    p.outer_tolerance =
+        s->optional<double>("outer_tolerance", p.outer_tolerance, Range::positive());
+    p.convection = convection_scheme_from_name(
+        s->choice("convection", {"upwind", "linear-upwind", "high-resolution"}, "linear-upwind"),
+        s->where("convection"));
+    p.gradient = gradient_scheme_from_name(
+        s->choice("gradient", {"least-squares", "green-gauss"}, "least-squares"),
+        s->where("gradient"));
+    c.pressure_solver = read_linear_solver(s->optional_section("pressure"), pressure_defaults());
+    c.momentum_solver = read_linear_solver(s->optional_section("momentum"), momentum_defaults());
+    s->finish();
+  } else {
+    c.pimple.velocity_relaxation = c.pimple.steady ? 0.7 : 1.0;
+    c.pimple.pressure_relaxation = c.pimple.steady ? 0.3 : 1.0;
+    c.pressure_solver = pressure_defaults();
+    c.momentum_solver = momentum_defaults();
+  }
+
+  if (auto v = root.optional_section("verification")) {
+    VerificationSpec spec;
+    spec.type = v->choice("type", {"ghia-cavity"});
+    spec.reynolds = v->required<int>("reynolds");
+    if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
+      throw InputError(v->where("reynolds") + ": " + v->path() +
+                       ".reynolds: Ghia et al. tabulate Re = 100, 400 and 1000; got " +
+                       std::to_string(spec.reynolds));
+    }
+    spec.data_file = v->required<std::string>("data");
+    v->finish();
+    c.verification = spec;
+  }
+  return c;
+}
+
+}  // namespace oversea

@@ -1,0 +1,42 @@
+#pragma once
+// The flow part of a case: physical properties, time stepping, PIMPLE
+// controls, linear solvers, outputs and the figures of merit to compute, read
+// from the `flow`, `time`, `solver`, `output` and `verification` sections.
+
+#include <optional>
+#include <string>
+
+#include "core/CaseSection.hpp"
+#include "flow/PimpleOptions.hpp"
+#include "linalg/LinearSolver.hpp"
+
+namespace oversea {
+
+/// A comparison against published data computed at the end of a run.
+struct VerificationSpec {
+  std::string type;       ///< "ghia-cavity"
+  int reynolds = 0;       ///< Ghia's tables exist for 100, 400, 1000
+  std::string data_file;  ///< reference data, relative to the case file
+};
+
+/// Everything `oversea run` needs beyond the grids.
+struct FlowCase {
+  FluidProperties fluid;
+  PimpleOptions pimple;
+  Vec3 initial_velocity = Vec3::Zero();
+  Vec3 free_stream = Vec3::Zero();
+  int steps = 0;                 ///< time steps (transient) or SIMPLE iterations (steady)
+  Real dt = 0;                   ///< [s]; unused when steady
+  Real steady_tolerance = 1e-6;  ///< steady: stop when all residuals are below it
+  int vtk_interval = 0;          ///< write fields every N steps (0: only at the end)
+  LinearSolverOptions pressure_solver, momentum_solver;
+  std::optional<VerificationSpec> verification;
+};
+
+/// Whether the case asks for a flow solution (has a `flow` section).
+bool has_flow(const CaseSection& root);
+
+/// Reads the flow sections (each finished). Throws InputError with file:line.
+FlowCase read_flow_case(const CaseSection& root);
+
+}  // namespace oversea

@@ -1,0 +1,237 @@
+#include "sim/FlowRun.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/AtomicFile.hpp"
+#include "core/Error.hpp"
+#include "flow/PimpleSolver.hpp"
+#include "linalg/DofNumbering.hpp"
+#include "linalg/PetscMatrix.hpp"
+#include "mesh/Partition.hpp"
+#include "sim/GhiaComparison.hpp"
+#include "sim/VtkWriter.hpp"
+
+namespace oversea {
+namespace {
+
+std::string fixed(double v, int precision = 6) {
+  std::ostringstream out;
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+// Writes the flow fields of the owned cells of one grid.
+void write_fields(const std::filesystem::path& dir, const std::string& name,
+                  const ComponentGrid& grid, const LocalMesh& local, const PimpleSolver& solver,
+                  const Communicator& comm, PvdCollection& series, double time, int index) {
+  const MeshTopology& t = local.topology;
+  std::vector<Vec3> u(t.n_owned_cells);
+  std::vector<double> p(t.n_owned_cells);
+  for (Index c = 0; c < t.n_owned_cells; ++c) {
+    u[c] = solver.velocity(c);
+    p[c] = solver.state().pressure.cells[c];
+  }
+  CellFields fields(t.n_owned_cells);
+  fields.add_vector("velocity", u);
+  fields.add_scalar("kinematic_pressure", p);
+  const auto points = transform_points(t.points, grid.transform);
+  const std::string stem = name + "_" + std::to_string(index);
+  std::string file;
+  if (comm.size() == 1) {
+    file = stem + ".vtu";
+    write_grid_vtu(dir / file, t, points, fields);
+  } else {
+    write_grid_vtu(dir / (stem + "_rank" + std::to_string(comm.rank()) + ".vtu"), t, points,
+                   fields);
+    file = stem + ".pvtu";
+    if (comm.rank() == 0) {
+      std::vector<std::string> pieces;
+      for (int r = 0; r < comm.size(); ++r)
+        pieces.push_back(stem + "_rank" + std::to_string(r) + ".vtu");
+      write_pvtu(dir / file, pieces, fields);
+    }
+  }
+  series.add(time, file);
+  if (comm.rank() == 0)
+    series.write(dir / (name + "_flow.pvd"));
+}
+
+}  // namespace
+
+Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
+              const std::filesystem::path& case_directory, const OutputDirectory& out,
+              bool write_vtk, int vtk_interval, const Communicator& comm, Log& log) {
+  if (grids.size() != 1) {
+    throw InputError("this version solves the flow on one grid; the case has " +
+                     std::to_string(grids.size()) +
+                     " (overset coupling of several grids comes with the assembly issue)");
+  }
+  const ComponentGrid& grid = grids.front();
+  // The flow is solved in the grid's placed (inertial) frame.
+  MeshGeometry placed = transform_geometry(grid.geometry, grid.transform);
+  const auto ranks = partition_rcb(placed.cell_centre, comm.size());
+  const LocalMesh local = extract_local_mesh(grid.topology, placed, ranks, comm.rank());
+
+  std::vector<std::unique_ptr<FlowBoundary>> boundaries;
+  for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+    const PatchSpec& spec = grid.patches[p];
+    std::optional<Real> kinematic_pressure;
+    if (spec.pressure)
+      kinematic_pressure = *spec.pressure / flow.fluid.density;
+    boundaries.push_back(make_flow_boundary(
+        spec.type, spec.velocity, kinematic_pressure, flow.free_stream,
+        "grid '" + grid.name + "', patch '" + grid.topology.patches[p].name + "'"));
+  }
+
+  FlowCase options = flow;
+  // A 2-D grid: every `empty` face normal along one axis; that component is not solved.
+  for (int axis = 0; axis < 3; ++axis) {
+    bool any = false, aligned = true;
+    for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+      if (grid.patches[p].type != "empty")
+        continue;
+      const Patch& patch = local.topology.patches[p];
+      for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+        const Vec3 n = local.geometry.face_area[f].normalized();
+        any = true;
+        aligned = aligned && std::abs(std::abs(n[axis]) - 1.0) < 1e-9;
+      }
+    }
+    const bool two_d = comm.max(any ? 1.0 : 0.0) > 0 && comm.min(aligned ? 1.0 : 0.0) > 0;
+    if (two_d) {
+      options.pimple.solve_component[axis] = false;
+      log.info("flow: 2-D case, velocity component " + std::string(1, "xyz"[axis]) +
+               " is not solved");
+    }
+  }
+  const DofNumbering dofs(comm, {&local});
+  PetscMatrix momentum_matrix(comm, dofs, local);
+  PetscMatrix pressure_matrix(comm, dofs, local);
+  LinearSolver momentum_solver(comm, "momentum", flow.momentum_solver, "solver.momentum");
+  LinearSolver pressure_solver(comm, "pressure", flow.pressure_solver, "solver.pressure");
+  auto momentum = [&](const FaceMatrix& m, std::vector<Real>& x) {
+    return static_cast<int>(
+        momentum_solver.solve_into_cells(momentum_matrix, m, local, x).iterations);
+  };
+  auto pressure = [&](const FaceMatrix& m, std::vector<Real>& x) {
+    return static_cast<int>(
+        pressure_solver.solve_into_cells(pressure_matrix, m, local, x).iterations);
+  };
+  PimpleSolver solver(comm, local, options.pimple, flow.fluid, std::move(boundaries), momentum,
+                      pressure);
+  solver.initialise(flow.initial_velocity, 0.0);
+
+  std::vector<Index> wall_patches;
+  for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+    if (grid.patches[p].type == "wall")
+      wall_patches.push_back(static_cast<Index>(p));
+  }
+  std::ostringstream history;
+  history << "step,time,residual_ux,residual_uy,residual_uz,residual_p,continuity_error,iterations_"
+             "u,iterations_p";
+  for (Index p : wall_patches) {
+    const std::string& n = grid.topology.patches[p].name;
+    for (const char* part : {"pressure", "viscous"}) {
+      for (const char* axis : {"x", "y", "z"})
+        history << ",force_" << part << "_" << axis << "_" << n;
+    }
+  }
+  history << "\n";
+
+  log.info("flow: " + std::string(flow.pimple.steady ? "steady SIMPLE" : "transient PIMPLE") +
+           ", " + std::to_string(comm.sum(std::int64_t{local.topology.n_owned_cells})) +
+           " cells, nu " + fixed(flow.fluid.kinematic_viscosity) + " m^2/s");
+  PvdCollection series;
+  const auto start = std::chrono::steady_clock::now();
+  double time = 0;
+  int step = 0;
+  int outer_total = 0;
+  long long pressure_iterations = 0;
+  OuterIterationReport last;
+  bool converged = false;
+  try {
+    for (step = 1; step <= flow.steps; ++step) {
+      last = solver.step(flow.dt);
+      time += flow.pimple.steady ? 1.0 : flow.dt;
+      outer_total += flow.pimple.steady ? 1 : flow.pimple.outer_iterations;
+      history << step << ',' << time << ',' << last.velocity_residual[0] << ','
+              << last.velocity_residual[1] << ',' << last.velocity_residual[2] << ','
+              << last.pressure_residual << ',' << last.continuity_error << ','
+              << last.velocity_iterations << ',' << last.pressure_iterations;
+      for (Index p : wall_patches) {
+        Vec3 fp, fv;
+        solver.patch_force(p, fp, fv);
+        history << ',' << fp.x() << ',' << fp.y() << ',' << fp.z() << ',' << fv.x() << ',' << fv.y()
+                << ',' << fv.z();
+      }
+      history << "\n";
+      const Real worst = std::max({last.velocity_residual[0], last.velocity_residual[1],
+                                   last.velocity_residual[2], last.pressure_residual});
+      if (step == 1 || step % 10 == 0 || step == flow.steps) {
+        log.info("step " + std::to_string(step) + " t " + fixed(time) + ": residuals u " +
+                 fixed(last.velocity_residual[0], 3) + " v " + fixed(last.velocity_residual[1], 3) +
+                 " w " + fixed(last.velocity_residual[2], 3) + " p " +
+                 fixed(last.pressure_residual, 3) + ", continuity " +
+                 fixed(last.continuity_error, 3) + ", iterations u " +
+                 std::to_string(last.velocity_iterations) + " p " +
+                 std::to_string(last.pressure_iterations));
+      }
+      pressure_iterations += last.pressure_iterations;
+      if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
+        write_fields(out.vtk(), grid.name, grid, local, solver, comm, series, time, step);
+      }
+      if (comm.rank() == 0 && (step % 20 == 0))
+        write_file_atomically(out.root() / "history.csv", history.str());
+      if (flow.pimple.steady && worst < flow.steady_tolerance) {
+        converged = true;
+        log.info("converged: every residual below " + fixed(flow.steady_tolerance, 3) + " after " +
+                 std::to_string(step) + " iterations");
+        break;
+      }
+    }
+  } catch (const NumericalError& e) {
+    if (comm.rank() == 0)
+      write_file_atomically(out.root() / "history.csv", history.str());
+    throw NumericalError(std::string(e.what()) + " at step " + std::to_string(step) + " (t = " +
+                         fixed(time) + "); fields of the last output are in " + out.vtk().string());
+  }
+  const double wall =
+      comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  if (comm.rank() == 0)
+    write_file_atomically(out.root() / "history.csv", history.str());
+  if (write_vtk)
+    write_fields(out.vtk(), grid.name, grid, local, solver, comm, series, time,
+                 std::min(step, flow.steps));
+
+  Json j = Json::object();
+  j["solver"] = flow.pimple.steady ? "SIMPLE" : "PIMPLE";
+  j["steps"] = std::min(step, flow.steps);
+  j["time"] = time;
+  j["converged"] = converged;
+  j["final_residual_u"] = last.velocity_residual[0];
+  j["final_residual_v"] = last.velocity_residual[1];
+  j["final_residual_p"] = last.pressure_residual;
+  j["final_continuity_error"] = last.continuity_error;
+  j["time_loop_wall_s"] = wall;
+  j["pressure_iterations_per_step"] =
+      static_cast<double>(pressure_iterations) / std::max(1, std::min(step, flow.steps));
+  const double cells = static_cast<double>(comm.sum(std::int64_t{local.topology.n_owned_cells}));
+  j["us_per_cell_per_outer_iteration"] = outer_total > 0 ? 1e6 * wall / (cells * outer_total) : 0.0;
+  if (flow.verification && flow.verification->type == "ghia-cavity") {
+    const GhiaComparison g =
+        compare_with_ghia(solver, local, case_directory / flow.verification->data_file,
+                          flow.verification->reynolds, comm);
+    j["ghia_max_abs_error_u"] = g.max_abs_error_u;
+    j["ghia_max_abs_error_v"] = g.max_abs_error_v;
+    log.info("Ghia et al. (1982) Re " + std::to_string(flow.verification->reynolds) +
+             ": max |u - u_ref| " + fixed(g.max_abs_error_u, 3) + ", max |v - v_ref| " +
+             fixed(g.max_abs_error_v, 3));
+  }
+  return j;
+}
+
+}  // namespace oversea

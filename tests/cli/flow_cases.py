@@ -1,0 +1,22 @@
+"""Shared helpers of the flow verification tests: run a case, read its summary."""
+import json
+import pathlib
+import shutil
+import tempfile
+
+from test_cli import SOURCE, run
+
+
+def run_case(case, *overrides, ranks=None):
+    """Runs `oversea run` on cases/<case> with --set overrides; returns summary.json."""
+    out = pathlib.Path(tempfile.mkdtemp(prefix="oversea-flow-"))
+    try:
+        args = ["run", SOURCE / "cases" / case, "--out", out]
+        for o in overrides:
+            args += ["--set", o]
+        r = run(*args, mpi_ranks=ranks)
+        if r.returncode != 0:
+            raise AssertionError(f"oversea run {case} failed ({r.returncode}):\n{r.stdout[-3000:]}\n{r.stderr}")
+        return json.loads((out / "summary.json").read_text())
+    finally:
+        shutil.rmtree(out, ignore_errors=True)

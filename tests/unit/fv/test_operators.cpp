@@ -1,0 +1,190 @@
+// FV kernels against fields whose discrete answers are known exactly:
+// gradients of linear fields, the Laplacian of quadratics on uniform grids,
+// conservation of convection, and the time terms.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "fv/Operators.hpp"
+#include "mesh/MeshBuilder.hpp"
+#include "mesh/Partition.hpp"
+
+namespace oversea {
+namespace {
+
+// nx×ny×nz box of hexahedra on [0,1]³ with optional random interior-point
+// perturbation (a skewed, non-orthogonal grid); one patch "walls".
+// `shear` maps the whole box affinely (planar faces, non-orthogonal cells).
+LocalMesh box(int nx, int ny, int nz, Real jitter = 0.0, const Mat3& shear = Mat3::Identity()) {
+  MeshBuilder b;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<Real> u(-jitter, jitter);
+  auto id = [&](int i, int j, int k) { return Index((k * (ny + 1) + j) * (nx + 1) + i); };
+  for (int k = 0; k <= nz; ++k)
+    for (int j = 0; j <= ny; ++j)
+      for (int i = 0; i <= nx; ++i) {
+        Vec3 x(Real(i) / nx, Real(j) / ny, Real(k) / nz);
+        const bool interior = i > 0 && i < nx && j > 0 && j < ny && k > 0 && k < nz;
+        if (interior)
+          x += Vec3(u(rng) / nx, u(rng) / ny, u(rng) / nz);
+        b.add_point(shear * x);
+      }
+  for (int k = 0; k < nz; ++k)
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const std::vector<Index> c = {
+            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
+            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
+        b.add_cell(CellShape::hexahedron, c);
+        const auto faces = local_faces(CellShape::hexahedron);
+        const bool on[6] = {k == 0, k == nz - 1, j == 0, i == nx - 1, j == ny - 1, i == 0};
+        for (int lf = 0; lf < 6; ++lf) {
+          if (!on[lf])
+            continue;
+          std::vector<Index> loop;
+          for (int q : faces[lf])
+            loop.push_back(c[q]);
+          b.add_boundary_face(loop, "walls");
+        }
+      }
+  const MeshTopology t = b.build("box");
+  const MeshGeometry g = compute_geometry(t);
+  return extract_local_mesh(t, g, std::vector<int>(t.n_cells(), 0), 0);
+}
+
+ScalarField field_of(const FvGeometry& g, const std::function<Real(const Vec3&)>& f, BcKind kind) {
+  ScalarField phi = ScalarField::uniform(g, 0.0);
+  for (Index c = 0; c < g.n_cells; ++c)
+    phi.cells[c] = f(g.cell_centre[c]);
+  for (std::size_t p = 0; p < g.patches.size(); ++p) {
+    phi.bcs[p].kind = kind;
+    for (Index k = 0; k < g.patches[p].n_faces; ++k) {
+      phi.bcs[p].value[k] =
+          kind == BcKind::fixed_value ? f(g.face_centre[g.patches[p].first_face + k]) : 0.0;
+    }
+  }
+  update_boundary_values(g, phi);
+  return phi;
+}
+
+TEST(Gradient, LeastSquaresIsExactForLinearFieldsOnSkewedGrids) {
+  const LocalMesh mesh = box(6, 5, 4, 0.3);
+  const FvGeometry g = make_fv_geometry(mesh);
+  const Vec3 slope(0.7, -1.3, 2.1);
+  const ScalarField phi = field_of(
+      g, [&](const Vec3& x) { return 3.0 + slope.dot(x); }, BcKind::fixed_value);
+  const auto ls = make_least_squares_weights(g);
+  const auto grad = gradient(g, phi, GradientScheme::least_squares, ls);
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    EXPECT_LT((grad[c] - slope).norm(), 1e-10) << c;
+}
+
+TEST(Gradient, GreenGaussIsExactForLinearFieldsOnUniformGrids) {
+  const LocalMesh mesh = box(6, 5, 4);
+  const FvGeometry g = make_fv_geometry(mesh);
+  const Vec3 slope(0.7, -1.3, 2.1);
+  const ScalarField phi = field_of(
+      g, [&](const Vec3& x) { return slope.dot(x); }, BcKind::fixed_value);
+  const auto grad = gradient(g, phi, GradientScheme::green_gauss, make_least_squares_weights(g));
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    EXPECT_LT((grad[c] - slope).norm(), 1e-10) << c;
+}
+
+TEST(Gradient, LimiterKeepsFaceReconstructionWithinNeighbourBounds) {
+  const LocalMesh mesh = box(8, 8, 1, 0.2);
+  const FvGeometry g = make_fv_geometry(mesh);
+  // A step: unlimited gradients overshoot at the jump.
+  const ScalarField phi = field_of(
+      g, [](const Vec3& x) { return x.x() < 0.5 ? 0.0 : 1.0; }, BcKind::fixed_gradient);
+  auto grad = gradient(g, phi, GradientScheme::least_squares, make_least_squares_weights(g));
+  limit_gradient(g, phi, grad);
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    for (Index c : {g.owner[f], g.neighbour[f]}) {
+      const Real value = phi.cells[c] + grad[c].dot(g.face_centre[f] - g.cell_centre[c]);
+      EXPECT_GE(value, -1e-12);
+      EXPECT_LE(value, 1.0 + 1e-12);
+    }
+  }
+}
+
+TEST(Operators, DiffusionOfQuadraticIsExactOnUniformGrid) {
+  // −∇²(x² + 2y²) = −6: the residual b − A φ of the exact field is V·(−6)… with
+  // the sign convention A φ = −∇·∇φ·V, so A φ_exact = −6 V on every cell.
+  const LocalMesh mesh = box(5, 6, 4);
+  const FvGeometry g = make_fv_geometry(mesh);
+  auto f = [](const Vec3& x) { return x.x() * x.x() + 2 * x.y() * x.y(); };
+  const ScalarField phi = field_of(g, f, BcKind::fixed_value);
+  FaceMatrix m(g.n_owned_cells, g.n_internal_faces);
+  add_diffusion(g, std::vector<Real>(g.n_faces, 1.0), phi, {}, m);
+  const auto r = residual(g, m, phi.cells);  // b − A φ = −A φ (b holds boundary terms)
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    // Boundary cells see the half-cell distance to the wall: exact there too for quadratics? No —
+    // one-sided differences are first order; check interior cells only.
+    bool boundary_cell = false;
+    for (Index f = g.n_internal_faces; f < g.n_faces; ++f)
+      boundary_cell |= g.owner[f] == c;
+    if (boundary_cell)
+      continue;
+    EXPECT_NEAR(-r[c] / g.volume[c], -6.0, 1e-9) << c;
+  }
+}
+
+TEST(Operators, ConvectionOfConstantWithDivergenceFreeFluxIsZero) {
+  const LocalMesh mesh = box(4, 4, 4, 0.25);
+  const FvGeometry g = make_fv_geometry(mesh);
+  // Flux of a uniform velocity: exactly divergence free per cell (closed cells).
+  const Vec3 u(1.0, -0.5, 0.25);
+  std::vector<Real> flux(g.n_faces);
+  for (Index f = 0; f < g.n_faces; ++f)
+    flux[f] = u.dot(g.area[f]);
+  const ScalarField phi = field_of(
+      g, [](const Vec3&) { return 2.5; }, BcKind::fixed_value);
+  for (auto scheme : {ConvectionScheme::upwind, ConvectionScheme::linear_upwind}) {
+    FaceMatrix m(g.n_owned_cells, g.n_internal_faces);
+    add_convection(g, flux, scheme, phi, std::vector<Vec3>(g.n_cells, Vec3::Zero()), m);
+    const auto r = residual(g, m, phi.cells);
+    for (Index c = 0; c < g.n_owned_cells; ++c)
+      EXPECT_NEAR(r[c], 0.0, 1e-12);
+  }
+}
+
+TEST(Operators, LinearUpwindConvectionIsExactForLinearFields) {
+  // With exact gradients, linear upwind reconstructs a linear field exactly at
+  // face centroids, so Σ F φ_f equals ∫∇·(uφ) = V u·∇φ for uniform u, on any
+  // grid with planar faces (a sheared one here; warped faces make the one-point
+  // face quadrature first order in the warp, see the mesh tests).
+  Mat3 shear;
+  shear << 1.0, 0.4, 0.1, 0.0, 1.0, -0.3, 0.2, 0.0, 1.0;
+  const LocalMesh mesh = box(5, 5, 5, 0.0, shear);
+  const FvGeometry g = make_fv_geometry(mesh);
+  const Vec3 u(0.3, 0.8, -0.4), slope(1.0, 2.0, -0.5);
+  std::vector<Real> flux(g.n_faces);
+  for (Index f = 0; f < g.n_faces; ++f)
+    flux[f] = u.dot(g.area[f]);
+  const ScalarField phi = field_of(
+      g, [&](const Vec3& x) { return slope.dot(x); }, BcKind::fixed_value);
+  FaceMatrix m(g.n_owned_cells, g.n_internal_faces);
+  add_convection(g, flux, ConvectionScheme::linear_upwind, phi, std::vector<Vec3>(g.n_cells, slope),
+                 m);
+  const auto r = residual(g, m, phi.cells);
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    EXPECT_NEAR(-r[c], g.volume[c] * u.dot(slope), 1e-12) << c;
+}
+
+TEST(Operators, TimeTermsMatchEulerAndBdf2) {
+  const LocalMesh mesh = box(2, 2, 2);
+  const FvGeometry g = make_fv_geometry(mesh);
+  const std::vector<Real> old(g.n_cells, 2.0), old_old(g.n_cells, 1.0);
+  FaceMatrix euler(g.n_owned_cells, g.n_internal_faces), bdf2 = euler;
+  add_time_derivative(g, 0.1, TimeScheme::euler, old, old_old, euler);
+  add_time_derivative(g, 0.1, TimeScheme::bdf2, old, old_old, bdf2);
+  // φ grows linearly (1, 2, 3): both give ∂φ/∂t = 10 exactly at φ = 3.
+  const std::vector<Real> now(g.n_cells, 3.0);
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    EXPECT_NEAR((euler.diagonal[c] * now[c] - euler.source[c]) / g.volume[c], 10.0, 1e-12);
+    EXPECT_NEAR((bdf2.diagonal[c] * now[c] - bdf2.source[c]) / g.volume[c], 10.0, 1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace oversea
