@@ -80,6 +80,7 @@ class Slip final : public FlowBoundary {
     }
     set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
   }
+  bool extrapolates_pressure() const override { return false; }
 };
 
 // Far field: inflow faces (free stream entering) take the free-stream velocity
@@ -110,7 +111,36 @@ class FarField final : public FlowBoundary {
   Real m_pressure;
 };
 
+// Velocity given per face (manufactured solutions); p zero-gradient.
+class PrescribedVelocity final : public FlowBoundary {
+ public:
+  explicit PrescribedVelocity(std::vector<Vec3> face_velocity)
+      : m_face_velocity(std::move(face_velocity)) {}
+  void update(const FvGeometry&, Index p, FlowState& s) const override {
+    for (int i = 0; i < 3; ++i) {
+      PatchBc& bc = s.velocity[i].bcs[p];
+      bc.kind = BcKind::fixed_value;
+      for (std::size_t k = 0; k < m_face_velocity.size(); ++k)
+        bc.value[k] = m_face_velocity[k][i];
+    }
+    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
+  }
+
+ private:
+  std::vector<Vec3> m_face_velocity;
+};
+
 }  // namespace
+
+std::unique_ptr<FlowBoundary> make_prescribed_velocity_boundary(
+    const LocalMesh& mesh, Index patch, const std::function<Vec3(const Vec3&)>& velocity) {
+  const Patch& p = mesh.topology.patches[patch];
+  std::vector<Vec3> values;
+  for (Index f = p.first_face; f < p.first_face + p.n_faces; ++f) {
+    values.push_back(velocity(mesh.geometry.face_centre[f]));
+  }
+  return std::make_unique<PrescribedVelocity>(std::move(values));
+}
 
 std::unique_ptr<FlowBoundary> make_flow_boundary(const std::string& type,
                                                  const std::optional<Vec3>& velocity,

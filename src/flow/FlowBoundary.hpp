@@ -5,6 +5,7 @@
 // its patch (fv::PatchBc), from its own data and the current solution.
 
 #include <array>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,7 +34,16 @@ class FlowBoundary {
   /// Whether the boundary flux is set by the velocity condition (walls,
   /// inlets) rather than by the pressure solution.
   virtual bool fixes_flux() const { return true; }
+  /// Whether the pressure here is a zero-gradient closure whose face value is
+  /// better extrapolated from the interior (walls, inlets); slip planes keep a
+  /// true zero normal gradient.
+  virtual bool extrapolates_pressure() const { return fixes_flux(); }
 };
+
+/// A wall/inlet whose velocity is a function of position (evaluated at face
+/// centroids once, at construction): manufactured and exact solutions.
+std::unique_ptr<FlowBoundary> make_prescribed_velocity_boundary(
+    const LocalMesh& mesh, Index patch, const std::function<Vec3(const Vec3&)>& velocity);
 
 /// Builds the condition of a patch of boundary type `type` (the names of
 /// sim's boundary_types()), with an optional wall/inlet velocity and outlet

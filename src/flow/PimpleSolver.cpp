@@ -53,6 +53,11 @@ PimpleSolver::PimpleSolver(const Communicator& comm, const LocalMesh& mesh,
       m_momentum_solver(std::move(momentum_solver)),
       m_pressure_solver(std::move(pressure_solver)),
       m_ls(make_least_squares_weights(m_geometry)) {
+  // The pressure's stencil leaves out walls and inlets (see pressure_gradient).
+  std::vector<bool> use_patch;
+  for (const auto& b : m_boundaries)
+    use_patch.push_back(!b->fixes_flux() || !b->extrapolates_pressure());
+  m_pressure_ls = make_least_squares_weights(m_geometry, use_patch);
   if (m_boundaries.size() != m_geometry.patches.size()) {
     throw std::logic_error("PimpleSolver: one boundary condition per patch is required");
   }
@@ -124,8 +129,23 @@ void PimpleSolver::exchange(std::vector<Vec3>& v) const {
 
 std::vector<Vec3> PimpleSolver::pressure_gradient() {
   update_boundary_values(m_geometry, m_state.pressure);
-  std::vector<Vec3> grad = gradient(m_geometry, m_state.pressure, m_options.gradient, m_ls);
+  std::vector<Vec3> grad =
+      gradient(m_geometry, m_state.pressure, m_options.gradient, m_pressure_ls);
   exchange(grad);
+  // Where the velocity fixes the flux the pressure condition is only a
+  // zero-gradient closure of the pressure equation: its face value for forces
+  // and Green–Gauss is the second-order extrapolation p_P + ∇p_P·d instead.
+  const FvGeometry& g = m_geometry;
+  for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
+    if (m_pressure_ls.use_patch[p])
+      continue;
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index o = g.owner[f];
+      m_state.pressure.boundary[g.boundary_index(f)] =
+          m_state.pressure.cells[o] + grad[o].dot(g.delta[f]);
+    }
+  }
   return grad;
 }
 

@@ -78,7 +78,8 @@ class PimpleSolver {
   FluidProperties m_fluid;
   std::vector<std::unique_ptr<FlowBoundary>> m_boundaries;
   ScalarSolver m_momentum_solver, m_pressure_solver;
-  LeastSquaresWeights m_ls;
+  LeastSquaresWeights m_ls;           // velocity: every boundary face
+  LeastSquaresWeights m_pressure_ls;  // pressure: not where p is a zero-gradient closure
   FlowState m_state;
   std::array<std::vector<Real>, 3> m_old, m_old_old;  // velocity at previous steps
   std::vector<Real> m_old_flux, m_old_old_flux;

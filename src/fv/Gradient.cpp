@@ -1,6 +1,7 @@
 #include "fv/Gradient.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "core/Error.hpp"
@@ -16,21 +17,35 @@ GradientScheme gradient_scheme_from_name(const std::string& name, const std::str
                    "'; valid: green-gauss, least-squares");
 }
 
-LeastSquaresWeights make_least_squares_weights(const FvGeometry& g) {
+LeastSquaresWeights make_least_squares_weights(const FvGeometry& g,
+                                               const std::vector<bool>& use_patch) {
+  LeastSquaresWeights w;
+  w.use_patch = use_patch.empty() ? std::vector<bool>(g.patches.size(), true) : use_patch;
   std::vector<Mat3> m(g.n_owned_cells, Mat3::Zero());
-  for (Index f = 0; f < g.n_faces; ++f) {
+  auto add = [&](Index f) {
     const Vec3& d = g.delta[f];
     const Mat3 dd = d * d.transpose() / d.squaredNorm();
-    const Index o = g.owner[f];
-    if (o < g.n_owned_cells)
-      m[o] += dd;
+    if (g.owner[f] < g.n_owned_cells)
+      m[g.owner[f]] += dd;
     if (f < g.n_internal_faces && g.neighbour[f] < g.n_owned_cells)
       m[g.neighbour[f]] += dd;
+  };
+  for (Index f = 0; f < g.n_internal_faces; ++f)
+    add(f);
+  for (std::size_t p = 0; p < g.patches.size(); ++p) {
+    if (!w.use_patch[p])
+      continue;
+    for (Index f = g.patches[p].first_face; f < g.patches[p].first_face + g.patches[p].n_faces; ++f)
+      add(f);
   }
-  LeastSquaresWeights w;
   w.inverse.resize(g.n_owned_cells);
-  for (Index c = 0; c < g.n_owned_cells; ++c)
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    if (std::abs(m[c].determinant()) < 1e-12) {
+      throw NumericalError("least-squares gradient: cell " + std::to_string(c) +
+                           " has too few neighbours in its stencil to fix a gradient");
+    }
     w.inverse[c] = m[c].inverse();
+  }
   return w;
 }
 
@@ -58,10 +73,15 @@ std::vector<Vec3> gradient(const FvGeometry& g, const ScalarField& phi, Gradient
       grad[o] += r;
       grad[n] += r;  // (φ_o − φ_n)(−d)/|d|² is the same vector
     }
-    for (Index f = g.n_internal_faces; f < g.n_faces; ++f) {
-      const Index o = g.owner[f];
-      const Vec3& d = g.delta[f];
-      grad[o] += d * ((phi.boundary[g.boundary_index(f)] - v[o]) / d.squaredNorm());
+    for (std::size_t p = 0; p < g.patches.size(); ++p) {
+      if (!ls.use_patch[p])
+        continue;
+      for (Index f = g.patches[p].first_face; f < g.patches[p].first_face + g.patches[p].n_faces;
+           ++f) {
+        const Index o = g.owner[f];
+        const Vec3& d = g.delta[f];
+        grad[o] += d * ((phi.boundary[g.boundary_index(f)] - v[o]) / d.squaredNorm());
+      }
     }
     for (Index c = 0; c < g.n_owned_cells; ++c)
       grad[c] = ls.inverse[c] * grad[c];

@@ -22,12 +22,18 @@ GradientScheme gradient_scheme_from_name(const std::string& name, const std::str
 /// Precomputed inverse least-squares matrices, one per owned cell.
 struct LeastSquaresWeights {
   std::vector<Mat3> inverse;
+  std::vector<bool> use_patch;  ///< boundary patches in the stencil
 };
 
-/// Builds the least-squares matrices of a geometry (faces and boundary faces).
-LeastSquaresWeights make_least_squares_weights(const FvGeometry& g);
+/// Builds the least-squares matrices of a geometry from internal faces and the
+/// boundary faces of every patch p with use_patch[p] (all patches when empty).
+LeastSquaresWeights make_least_squares_weights(const FvGeometry& g,
+                                               const std::vector<bool>& use_patch = {});
 
-/// ∇φ on owned cells (size n_cells; ghost entries left zero).
+/// ∇φ on owned cells (size n_cells; ghost entries left zero). Least squares
+/// uses the boundary faces of the patches `ls` was built with, so a boundary
+/// whose value is only a zero-gradient extrapolation (pressure at a wall) can
+/// be left out and the gradient stays exact for linear fields there.
 std::vector<Vec3> gradient(const FvGeometry& g, const ScalarField& phi, GradientScheme scheme,
                            const LeastSquaresWeights& ls);
 

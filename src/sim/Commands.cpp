@@ -1,6 +1,7 @@
 #include "sim/Commands.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -12,6 +13,7 @@
 #include "sim/DemoCase.hpp"
 #include "sim/FlowCase.hpp"
 #include "sim/FlowRun.hpp"
+#include "sim/ManufacturedSolution.hpp"
 #include "sim/MeshStage.hpp"
 #include "sim/OutputDirectory.hpp"
 
@@ -63,6 +65,64 @@ void log_banner(Log& log, const Communicator& comm, Mode mode, const std::string
   log.info("built with " + libs.str());
 }
 
+// The case's first grid refined by 2^k in every direction that has more than
+// one cell (k = 0 … levels − 1), generated from the same case with the cell
+// counts overridden. Only Cartesian boxes can be refined this way so far.
+std::vector<ComponentGrid> refined_levels(const CaseDocument& doc, const CaseSection& root,
+                                          std::vector<ComponentGrid>& base, int levels) {
+  if (base.size() != 1 || base.front().generator != "cartesian-box") {
+    throw InputError(
+        root.where("verification") +
+        ": verification: a manufactured-solution study needs exactly one cartesian-box grid");
+  }
+  const CaseSection generator = root.sections("grids")[0].section("generator");
+  const std::vector<int> cells = generator.required<std::vector<int>>("cells");
+  // Stretching is refined with the grid so the levels map the same way: a
+  // geometric ratio r becomes r^(1/2^k), an end-cell size h becomes h/2^k.
+  struct Stretch {
+    std::string axis, key;
+    double value;
+    bool is_ratio;
+  };
+  std::vector<Stretch> stretches;
+  if (auto st = generator.optional_section("stretching")) {
+    for (const std::string axis : {"x", "y", "z"}) {
+      if (auto a = st->optional_section(axis)) {
+        if (a->has("growth_ratio"))
+          stretches.push_back({axis, "growth_ratio", a->required<double>("growth_ratio"), true});
+        if (a->has("first_cell_height")) {
+          stretches.push_back(
+              {axis, "first_cell_height", a->required<double>("first_cell_height"), false});
+        }
+      }
+    }
+  }
+  std::vector<ComponentGrid> out;
+  out.push_back(std::move(base.front()));
+  for (int k = 1; k < levels; ++k) {
+    std::ostringstream set;
+    set << "grids.0.generator.cells=[";
+    for (std::size_t d = 0; d < cells.size(); ++d) {
+      set << (d ? "," : "") << (cells[d] > 1 ? cells[d] << k : cells[d]);
+    }
+    set << "]";
+    std::vector<std::string> overrides = {set.str()};
+    for (const Stretch& st : stretches) {
+      std::ostringstream o;
+      o.precision(17);
+      const double factor = std::pow(2.0, k);
+      o << "grids.0.generator.stretching." << st.axis << "." << st.key << "="
+        << (st.is_ratio ? std::pow(st.value, 1.0 / factor) : st.value / factor);
+      overrides.push_back(o.str());
+    }
+    const CaseDocument refined = CaseDocument::parse(doc.dump(), root.file(), overrides);
+    const CaseSection r = refined.root();
+    std::vector<ComponentGrid> grids = read_component_grids(r);
+    out.push_back(std::move(grids.front()));
+  }
+  return out;
+}
+
 int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
             const std::string& fallback_name, const CommandArguments& args,
             const Communicator& comm, Log& log) {
@@ -109,7 +169,12 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log);
     summary["cells_total"] = static_cast<long long>(cells_total);
     summary["grids"] = grid_json;
-    if (mode != Mode::mesh && flow) {
+    if (mode != Mode::mesh && flow && flow->verification &&
+        flow->verification->type == "manufactured-solution") {
+      summary["flow"] = run_manufactured_solution(
+          refined_levels(doc, root, grids, flow->verification->levels), *flow, comm, log);
+      summary["solver"] = "SIMPLE";
+    } else if (mode != Mode::mesh && flow) {
       const std::filesystem::path case_dir =
           mode == Mode::demo ? std::filesystem::path(".") : args.case_file.parent_path();
       summary["flow"] =

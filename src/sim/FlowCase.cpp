@@ -85,14 +85,22 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type = v->choice("type", {"ghia-cavity"});
-    spec.reynolds = v->required<int>("reynolds");
-    if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
-      throw InputError(v->where("reynolds") + ": " + v->path() +
-                       ".reynolds: Ghia et al. tabulate Re = 100, 400 and 1000; got " +
-                       std::to_string(spec.reynolds));
+    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution"});
+    if (spec.type == "ghia-cavity") {
+      spec.reynolds = v->required<int>("reynolds");
+      if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
+        throw InputError(v->where("reynolds") + ": " + v->path() +
+                         ".reynolds: Ghia et al. tabulate Re = 100, 400 and 1000; got " +
+                         std::to_string(spec.reynolds));
+      }
+      spec.data_file = v->required<std::string>("data");
+    } else {
+      spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
+      if (!c.pimple.steady) {
+        throw InputError(v->where("type") + ": " + v->path() +
+                         ": the manufactured solution is steady; set time.mode: steady");
+      }
     }
-    spec.data_file = v->required<std::string>("data");
     v->finish();
     c.verification = spec;
   }

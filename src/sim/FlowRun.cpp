@@ -12,6 +12,7 @@
 #include "linalg/PetscMatrix.hpp"
 #include "mesh/Partition.hpp"
 #include "sim/GhiaComparison.hpp"
+#include "sim/GridFlow.hpp"
 #include "sim/VtkWriter.hpp"
 
 namespace oversea {
@@ -26,14 +27,14 @@ std::string fixed(double v, int precision = 6) {
 
 // Writes the flow fields of the owned cells of one grid.
 void write_fields(const std::filesystem::path& dir, const std::string& name,
-                  const ComponentGrid& grid, const LocalMesh& local, const PimpleSolver& solver,
+                  const ComponentGrid& grid, const LocalMesh& local, const FlowState& state,
                   const Communicator& comm, PvdCollection& series, double time, int index) {
   const MeshTopology& t = local.topology;
   std::vector<Vec3> u(t.n_owned_cells);
   std::vector<double> p(t.n_owned_cells);
   for (Index c = 0; c < t.n_owned_cells; ++c) {
-    u[c] = solver.velocity(c);
-    p[c] = solver.state().pressure.cells[c];
+    u[c] = Vec3(state.velocity[0].cells[c], state.velocity[1].cells[c], state.velocity[2].cells[c]);
+    p[c] = state.pressure.cells[c];
   }
   CellFields fields(t.n_owned_cells);
   fields.add_vector("velocity", u);
@@ -71,59 +72,9 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
                      " (overset coupling of several grids comes with the assembly issue)");
   }
   const ComponentGrid& grid = grids.front();
-  // The flow is solved in the grid's placed (inertial) frame.
-  MeshGeometry placed = transform_geometry(grid.geometry, grid.transform);
-  const auto ranks = partition_rcb(placed.cell_centre, comm.size());
-  const LocalMesh local = extract_local_mesh(grid.topology, placed, ranks, comm.rank());
-
-  std::vector<std::unique_ptr<FlowBoundary>> boundaries;
-  for (std::size_t p = 0; p < grid.patches.size(); ++p) {
-    const PatchSpec& spec = grid.patches[p];
-    std::optional<Real> kinematic_pressure;
-    if (spec.pressure)
-      kinematic_pressure = *spec.pressure / flow.fluid.density;
-    boundaries.push_back(make_flow_boundary(
-        spec.type, spec.velocity, kinematic_pressure, flow.free_stream,
-        "grid '" + grid.name + "', patch '" + grid.topology.patches[p].name + "'"));
-  }
-
-  FlowCase options = flow;
-  // A 2-D grid: every `empty` face normal along one axis; that component is not solved.
-  for (int axis = 0; axis < 3; ++axis) {
-    bool any = false, aligned = true;
-    for (std::size_t p = 0; p < grid.patches.size(); ++p) {
-      if (grid.patches[p].type != "empty")
-        continue;
-      const Patch& patch = local.topology.patches[p];
-      for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
-        const Vec3 n = local.geometry.face_area[f].normalized();
-        any = true;
-        aligned = aligned && std::abs(std::abs(n[axis]) - 1.0) < 1e-9;
-      }
-    }
-    const bool two_d = comm.max(any ? 1.0 : 0.0) > 0 && comm.min(aligned ? 1.0 : 0.0) > 0;
-    if (two_d) {
-      options.pimple.solve_component[axis] = false;
-      log.info("flow: 2-D case, velocity component " + std::string(1, "xyz"[axis]) +
-               " is not solved");
-    }
-  }
-  const DofNumbering dofs(comm, {&local});
-  PetscMatrix momentum_matrix(comm, dofs, local);
-  PetscMatrix pressure_matrix(comm, dofs, local);
-  LinearSolver momentum_solver(comm, "momentum", flow.momentum_solver, "solver.momentum");
-  LinearSolver pressure_solver(comm, "pressure", flow.pressure_solver, "solver.pressure");
-  auto momentum = [&](const FaceMatrix& m, std::vector<Real>& x) {
-    return static_cast<int>(
-        momentum_solver.solve_into_cells(momentum_matrix, m, local, x).iterations);
-  };
-  auto pressure = [&](const FaceMatrix& m, std::vector<Real>& x) {
-    return static_cast<int>(
-        pressure_solver.solve_into_cells(pressure_matrix, m, local, x).iterations);
-  };
-  PimpleSolver solver(comm, local, options.pimple, flow.fluid, std::move(boundaries), momentum,
-                      pressure);
-  solver.initialise(flow.initial_velocity, 0.0);
+  GridFlow flow_solver(grid, flow, comm, log);
+  PimpleSolver& solver = flow_solver.solver();
+  const LocalMesh& local = flow_solver.local();
 
   std::vector<Index> wall_patches;
   for (std::size_t p = 0; p < grid.patches.size(); ++p) {
@@ -153,8 +104,12 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
   long long pressure_iterations = 0;
   OuterIterationReport last;
   bool converged = false;
+  FlowState last_good = solver.state();
+  double last_good_time = 0;
   try {
     for (step = 1; step <= flow.steps; ++step) {
+      last_good = solver.state();
+      last_good_time = time;
       last = solver.step(flow.dt);
       time += flow.pimple.steady ? 1.0 : flow.dt;
       outer_total += flow.pimple.steady ? 1 : flow.pimple.outer_iterations;
@@ -182,7 +137,7 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
       }
       pressure_iterations += last.pressure_iterations;
       if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
-        write_fields(out.vtk(), grid.name, grid, local, solver, comm, series, time, step);
+        write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time, step);
       }
       if (comm.rank() == 0 && (step % 20 == 0))
         write_file_atomically(out.root() / "history.csv", history.str());
@@ -194,17 +149,22 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
       }
     }
   } catch (const NumericalError& e) {
+    // Keep the state before the failing step, where ParaView can find it.
     if (comm.rank() == 0)
       write_file_atomically(out.root() / "history.csv", history.str());
+    PvdCollection last_series;
+    write_fields(out.vtk(), grid.name + "_last_good", grid, local, last_good, comm, last_series,
+                 last_good_time, step - 1);
     throw NumericalError(std::string(e.what()) + " at step " + std::to_string(step) + " (t = " +
-                         fixed(time) + "); fields of the last output are in " + out.vtk().string());
+                         fixed(time) + "); the last good fields (step " + std::to_string(step - 1) +
+                         ") are in " + (out.vtk() / (grid.name + "_last_good_flow.pvd")).string());
   }
   const double wall =
       comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (comm.rank() == 0)
     write_file_atomically(out.root() / "history.csv", history.str());
   if (write_vtk)
-    write_fields(out.vtk(), grid.name, grid, local, solver, comm, series, time,
+    write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time,
                  std::min(step, flow.steps));
 
   Json j = Json::object();

@@ -11,6 +11,25 @@ from flow_cases import run_case
 COARSE = "grids.cavity.generator.cells=[32,32,1]"
 
 
+class ManufacturedSolutionTest(unittest.TestCase):
+    """Second order in space, for velocity and pressure, in L2 and Linf (the
+    issue's threshold 1.8), from grids of 8², 16² and 32² cells."""
+
+    def check_orders(self, case):
+        flow = run_case(case, "grids.box.generator.cells=[8,8,1]")["flow"]
+        self.assertTrue(flow["all_levels_converged"], flow)
+        for key in ("observed_order_u_l2", "observed_order_u_linf", "observed_order_p_l2", "observed_order_p_linf"):
+            self.assertGreaterEqual(flow[key], 1.8, f"{key} = {flow[key]}")
+        errors = [level["error_u_l2"] for level in flow["levels"]]
+        self.assertLess(errors[-1], errors[0] / 10)
+
+    def test_cartesian(self):
+        self.check_orders("verification/mms-steady.yaml")
+
+    def test_stretched(self):
+        self.check_orders("verification/mms-steady-stretched.yaml")
+
+
 class CavityTest(unittest.TestCase):
     def test_re100_coarse_converges_and_matches_ghia(self):
         s = run_case("verification/cavity-re100.yaml", COARSE)
@@ -28,6 +47,32 @@ class CavityTest(unittest.TestCase):
         # Same iterates to solver tolerance: the residual histories agree closely.
         self.assertAlmostEqual(one["final_residual_u"], two["final_residual_u"],
                                delta=1e-3 * one["final_residual_u"])
+
+
+class FailureTest(unittest.TestCase):
+    def test_diverging_run_exits_3_and_keeps_the_last_good_fields(self):
+        import json
+        import pathlib
+        import shutil
+        import tempfile
+
+        from test_cli import SOURCE, run
+        out = pathlib.Path(tempfile.mkdtemp(prefix="oversea-diverge-"))
+        try:
+            # SIMPLE without under-relaxation at Re = 1.6e4 on 16²: diverges within a few steps.
+            r = run("run", SOURCE / "cases/verification/cavity-re100.yaml", "--out", out,
+                    "--set", "grids.cavity.generator.cells=[16,16,1]", "--set", "solver.velocity_relaxation=1",
+                    "--set", "solver.pressure_relaxation=1", "--set", "flow.kinematic_viscosity=1e-6",
+                    "--set", "time.steps=200")
+            self.assertEqual(r.returncode, 3, r.stderr)
+            self.assertIn("at step", r.stderr)
+            summary = json.loads((out / "summary.json").read_text())
+            self.assertEqual(summary["status"], "failed")
+            self.assertEqual(summary["exit_status"], 3)
+            self.assertTrue((out / "vtk" / "cavity_last_good_flow.pvd").exists())
+            self.assertTrue((out / "history.csv").exists())
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
 
 
 if __name__ == "__main__":

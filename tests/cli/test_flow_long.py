@@ -6,6 +6,15 @@ import unittest
 from flow_cases import run_case
 
 
+class ManufacturedSolutionFullTest(unittest.TestCase):
+    def test_orders_on_32_64_128(self):
+        for case in ("verification/mms-steady.yaml", "verification/mms-steady-stretched.yaml"):
+            flow = run_case(case)["flow"]
+            for key in ("observed_order_u_l2", "observed_order_u_linf", "observed_order_p_l2",
+                        "observed_order_p_linf"):
+                self.assertGreaterEqual(flow[key], 1.8, f"{case}: {key} = {flow[key]}")
+
+
 class CavityFullTest(unittest.TestCase):
     def test_re100_129(self):
         flow = run_case("verification/cavity-re100.yaml")["flow"]

@@ -1,0 +1,82 @@
+#include "sim/GridFlow.hpp"
+
+#include <cmath>
+
+#include "mesh/Partition.hpp"
+
+namespace oversea {
+namespace {
+
+LocalMesh place_and_partition(const ComponentGrid& grid, const Communicator& comm) {
+  // The flow is solved in the grid's placed (inertial) frame.
+  const MeshGeometry placed = transform_geometry(grid.geometry, grid.transform);
+  const auto ranks = partition_rcb(placed.cell_centre, comm.size());
+  return extract_local_mesh(grid.topology, placed, ranks, comm.rank());
+}
+
+// A 2-D grid has all `empty` face normals along one axis: that velocity
+// component is not solved.
+void detect_two_d(const ComponentGrid& grid, const LocalMesh& local, const Communicator& comm,
+                  PimpleOptions& options, Log& log) {
+  for (int axis = 0; axis < 3; ++axis) {
+    bool any = false, aligned = true;
+    for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+      if (grid.patches[p].type != "empty")
+        continue;
+      const Patch& patch = local.topology.patches[p];
+      for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+        const Vec3 n = local.geometry.face_area[f].normalized();
+        any = true;
+        aligned = aligned && std::abs(std::abs(n[axis]) - 1.0) < 1e-9;
+      }
+    }
+    if (comm.max(any ? 1.0 : 0.0) > 0 && comm.min(aligned ? 1.0 : 0.0) > 0) {
+      options.solve_component[axis] = false;
+      log.info("flow: 2-D case, velocity component " + std::string(1, "xyz"[axis]) +
+               " is not solved");
+    }
+  }
+}
+
+}  // namespace
+
+GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Communicator& comm,
+                   Log& log, const BoundaryOverride& override_boundary)
+    : m_local(place_and_partition(grid, comm)),
+      m_dofs(comm, {&m_local}),
+      m_momentum_matrix(comm, m_dofs, m_local),
+      m_pressure_matrix(comm, m_dofs, m_local),
+      m_momentum_solver(comm, "momentum", flow.momentum_solver, "solver.momentum"),
+      m_pressure_solver(comm, "pressure", flow.pressure_solver, "solver.pressure") {
+  std::vector<std::unique_ptr<FlowBoundary>> boundaries;
+  for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+    std::unique_ptr<FlowBoundary> bc;
+    if (override_boundary)
+      bc = override_boundary(m_local, static_cast<Index>(p));
+    if (!bc) {
+      const PatchSpec& spec = grid.patches[p];
+      std::optional<Real> kinematic_pressure;
+      if (spec.pressure)
+        kinematic_pressure = *spec.pressure / flow.fluid.density;
+      bc = make_flow_boundary(
+          spec.type, spec.velocity, kinematic_pressure, flow.free_stream,
+          "grid '" + grid.name + "', patch '" + grid.topology.patches[p].name + "'");
+    }
+    boundaries.push_back(std::move(bc));
+  }
+  PimpleOptions options = flow.pimple;
+  detect_two_d(grid, m_local, comm, options, log);
+  auto momentum = [this](const FaceMatrix& m, std::vector<Real>& x) {
+    return static_cast<int>(
+        m_momentum_solver.solve_into_cells(m_momentum_matrix, m, m_local, x).iterations);
+  };
+  auto pressure = [this](const FaceMatrix& m, std::vector<Real>& x) {
+    return static_cast<int>(
+        m_pressure_solver.solve_into_cells(m_pressure_matrix, m, m_local, x).iterations);
+  };
+  m_solver = std::make_unique<PimpleSolver>(comm, m_local, options, flow.fluid,
+                                            std::move(boundaries), momentum, pressure);
+  m_solver->initialise(flow.initial_velocity, 0.0);
+}
+
+}  // namespace oversea

@@ -1,0 +1,48 @@
+#pragma once
+// The flow solver of one component grid with everything it owns: the rank's
+// part of the grid, the DOF numbering, the PETSc matrices and Krylov solvers,
+// and the PIMPLE solver wired to them.
+
+#include <functional>
+#include <memory>
+
+#include "core/Communicator.hpp"
+#include "core/Log.hpp"
+#include "flow/PimpleSolver.hpp"
+#include "linalg/DofNumbering.hpp"
+#include "linalg/LinearSolver.hpp"
+#include "linalg/PetscMatrix.hpp"
+#include "sim/ComponentGrid.hpp"
+#include "sim/FlowCase.hpp"
+
+namespace oversea {
+
+/// Replaces the case's condition of patch p when it returns non-null
+/// (manufactured solutions prescribe the exact velocity everywhere).
+using BoundaryOverride =
+    std::function<std::unique_ptr<FlowBoundary>(const LocalMesh& mesh, Index patch)>;
+
+/// One grid's flow, ready to step. Not copyable or movable: the solver keeps
+/// references to the mesh and the linear solvers.
+class GridFlow {
+ public:
+  /// Partitions `grid` over the ranks (in its placed frame) and builds the
+  /// solvers. Collective. Throws InputError for boundary types the flow cannot use.
+  GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Communicator& comm, Log& log,
+           const BoundaryOverride& override_boundary = {});
+  GridFlow(const GridFlow&) = delete;
+  GridFlow& operator=(const GridFlow&) = delete;
+
+  PimpleSolver& solver() { return *m_solver; }
+  const PimpleSolver& solver() const { return *m_solver; }
+  const LocalMesh& local() const { return m_local; }
+
+ private:
+  LocalMesh m_local;
+  DofNumbering m_dofs;
+  PetscMatrix m_momentum_matrix, m_pressure_matrix;
+  LinearSolver m_momentum_solver, m_pressure_solver;
+  std::unique_ptr<PimpleSolver> m_solver;
+};
+
+}  // namespace oversea

@@ -1,0 +1,140 @@
+#include "sim/ManufacturedSolution.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "sim/GridFlow.hpp"
+
+namespace oversea {
+namespace {
+constexpr Real pi = std::numbers::pi;
+
+struct LevelErrors {
+  std::int64_t cells = 0;
+  Real u_l2 = 0, u_linf = 0, p_l2 = 0, p_linf = 0;
+  int iterations = 0;
+  bool converged = false;
+};
+
+Real order(Real coarse, Real fine) {
+  return std::log(coarse / fine) / std::log(2.0);
+}
+
+}  // namespace
+
+Vec3 mms_velocity(const Vec3& x) {
+  return {std::sin(pi * x.x()) * std::cos(pi * x.y()), -std::cos(pi * x.x()) * std::sin(pi * x.y()),
+          0.0};
+}
+
+Real mms_pressure(const Vec3& x) {
+  return std::sin(pi * x.x()) * std::sin(pi * x.y());
+}
+
+Vec3 mms_body_force(const Vec3& x, Real nu) {
+  // f = (u·∇)u − ν∇²u + ∇p, with (u·∇)u = (π/2)(sin 2πx, sin 2πy) and ∇²u = −2π²u.
+  const Vec3 u = mms_velocity(x);
+  const Vec3 convection(0.5 * pi * std::sin(2 * pi * x.x()), 0.5 * pi * std::sin(2 * pi * x.y()),
+                        0.0);
+  const Vec3 grad_p(pi * std::cos(pi * x.x()) * std::sin(pi * x.y()),
+                    pi * std::sin(pi * x.x()) * std::cos(pi * x.y()), 0.0);
+  return convection + 2 * pi * pi * nu * u + grad_p;
+}
+
+Json run_manufactured_solution(const std::vector<ComponentGrid>& levels, const FlowCase& flow,
+                               const Communicator& comm, Log& log) {
+  if (levels.size() < 3)
+    throw InputError("a manufactured-solution study needs at least 3 grids");
+  const Real nu = flow.fluid.kinematic_viscosity;
+  std::vector<LevelErrors> errors;
+  for (const ComponentGrid& grid : levels) {
+    // Every patch that is not `empty` gets the exact velocity.
+    BoundaryOverride override_boundary = [&grid](const LocalMesh& mesh,
+                                                 Index p) -> std::unique_ptr<FlowBoundary> {
+      if (grid.patches[p].type == "empty")
+        return nullptr;
+      return make_prescribed_velocity_boundary(mesh, p, mms_velocity);
+    };
+    GridFlow gf(grid, flow, comm, log, override_boundary);
+    PimpleSolver& solver = gf.solver();
+    solver.set_body_force([nu](const Vec3& x) { return mms_body_force(x, nu); });
+    LevelErrors e;
+    for (e.iterations = 1; e.iterations <= flow.steps; ++e.iterations) {
+      const OuterIterationReport r = solver.step(0.0);
+      const Real worst = std::max({r.velocity_residual[0], r.velocity_residual[1],
+                                   r.velocity_residual[2], r.pressure_residual});
+      if (worst < flow.steady_tolerance) {
+        e.converged = true;
+        break;
+      }
+    }
+    // Errors at cell centroids; the pressure level is free (all walls), so
+    // both fields are compared with their volume-weighted means removed.
+    const FvGeometry& g = solver.geometry();
+    Real volume = 0, p_mean = 0, exact_mean = 0;
+    for (Index c = 0; c < g.n_owned_cells; ++c) {
+      volume += g.volume[c];
+      p_mean += g.volume[c] * solver.state().pressure.cells[c];
+      exact_mean += g.volume[c] * mms_pressure(g.cell_centre[c]);
+    }
+    volume = comm.sum(volume);
+    p_mean = comm.sum(p_mean) / volume;
+    exact_mean = comm.sum(exact_mean) / volume;
+    Real u2 = 0, p2 = 0, u_inf = 0, p_inf = 0;
+    for (Index c = 0; c < g.n_owned_cells; ++c) {
+      const Vec3 du = solver.velocity(c) - mms_velocity(g.cell_centre[c]);
+      const Real dp = (solver.state().pressure.cells[c] - p_mean) -
+                      (mms_pressure(g.cell_centre[c]) - exact_mean);
+      u2 += g.volume[c] * du.squaredNorm();
+      p2 += g.volume[c] * dp * dp;
+      u_inf = std::max(u_inf, du.norm());
+      p_inf = std::max(p_inf, std::abs(dp));
+    }
+    e.cells = comm.sum(std::int64_t{g.n_owned_cells});
+    e.u_l2 = std::sqrt(comm.sum(u2) / volume);
+    e.p_l2 = std::sqrt(comm.sum(p2) / volume);
+    e.u_linf = comm.max(u_inf);
+    e.p_linf = comm.max(p_inf);
+    std::ostringstream line;
+    line << "manufactured solution on " << e.cells
+         << " cells: " << (e.converged ? "converged" : "NOT converged") << " after " << e.iterations
+         << " iterations; |e_u| L2 " << e.u_l2 << " Linf " << e.u_linf << ", |e_p| L2 " << e.p_l2
+         << " Linf " << e.p_linf;
+    log.info(line.str());
+    errors.push_back(e);
+  }
+  Json j = Json::object();
+  Json levels_json = Json::array();
+  for (const LevelErrors& e : errors) {
+    Json l = Json::object();
+    l["cells"] = static_cast<long long>(e.cells);
+    l["iterations"] = e.iterations;
+    l["converged"] = e.converged;
+    l["error_u_l2"] = e.u_l2;
+    l["error_u_linf"] = e.u_linf;
+    l["error_p_l2"] = e.p_l2;
+    l["error_p_linf"] = e.p_linf;
+    levels_json.push_back(l);
+  }
+  j["levels"] = levels_json;
+  // The finest pair measures the asymptotic order.
+  const LevelErrors& c = errors[errors.size() - 2];
+  const LevelErrors& f = errors.back();
+  j["observed_order_u_l2"] = order(c.u_l2, f.u_l2);
+  j["observed_order_u_linf"] = order(c.u_linf, f.u_linf);
+  j["observed_order_p_l2"] = order(c.p_l2, f.p_l2);
+  j["observed_order_p_linf"] = order(c.p_linf, f.p_linf);
+  bool all_converged = true;
+  for (const LevelErrors& e : errors)
+    all_converged = all_converged && e.converged;
+  j["all_levels_converged"] = all_converged;
+  log.info("observed order (finest pair): u L2 " + std::to_string(order(c.u_l2, f.u_l2)) +
+           ", u Linf " + std::to_string(order(c.u_linf, f.u_linf)) + ", p L2 " +
+           std::to_string(order(c.p_l2, f.p_l2)) + ", p Linf " +
+           std::to_string(order(c.p_linf, f.p_linf)));
+  return j;
+}
+
+}  // namespace oversea

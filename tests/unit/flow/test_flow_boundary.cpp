@@ -1,0 +1,114 @@
+// Boundary conditions of the flow: what each boundary type sets on the
+// velocity components and the pressure of its patch.
+#include <gtest/gtest.h>
+
+#include "core/Error.hpp"
+#include "flow/FlowBoundary.hpp"
+#include "mesh/MeshBuilder.hpp"
+
+namespace oversea {
+namespace {
+
+// One unit cube cell with patches x_min (normal −x) and "others".
+struct OneCell {
+  LocalMesh mesh;
+  FvGeometry g;
+  FlowState state;
+  OneCell() {
+    MeshBuilder b;
+    const std::vector<Vec3> pts = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0},
+                                   {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+    std::vector<Index> v;
+    for (const Vec3& p : pts)
+      v.push_back(b.add_point(p));
+    b.add_cell(CellShape::hexahedron, v);
+    const auto faces = local_faces(CellShape::hexahedron);
+    for (int lf = 0; lf < 6; ++lf) {
+      std::vector<Index> loop;
+      for (int q : faces[lf])
+        loop.push_back(v[q]);
+      b.add_boundary_face(loop, lf == 5 ? "x_min" : "others");
+    }
+    b.declare_patch("x_min");
+    const MeshTopology t = b.build("cell");
+    mesh = extract_local_mesh(t, compute_geometry(t), {0}, 0);
+    g = make_fv_geometry(mesh);
+    for (int i = 0; i < 3; ++i)
+      state.velocity[i] = ScalarField::uniform(g, 0.0);
+    state.pressure = ScalarField::uniform(g, 0.0);
+    state.velocity[0].cells[0] = 2.0;  // u = (2, 3, 0) in the cell
+    state.velocity[1].cells[0] = 3.0;
+  }
+};
+
+TEST(FlowBoundary, WallFixesVelocityAndLeavesPressureFree) {
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  auto wall = make_flow_boundary("wall", Vec3(0, 1, 0), std::nullopt, Vec3::Zero(), "test");
+  wall->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.velocity[1].bcs[p].kind, BcKind::fixed_value);
+  EXPECT_EQ(c.state.velocity[1].bcs[p].value[0], 1.0);
+  EXPECT_EQ(c.state.pressure.bcs[p].kind, BcKind::fixed_gradient);
+  EXPECT_TRUE(wall->fixes_flux());
+  EXPECT_FALSE(wall->fixes_pressure());
+}
+
+TEST(FlowBoundary, SlipRemovesTheNormalComponentImplicitly) {
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  auto slip = make_flow_boundary("symmetry", std::nullopt, std::nullopt, Vec3::Zero(), "test");
+  slip->update(c.g, p, c.state);
+  for (int i = 0; i < 3; ++i)
+    update_boundary_values(c.g, c.state.velocity[i]);
+  const Index b = c.g.boundary_index(c.mesh.topology.patches[p].first_face);
+  // Normal along x: u_f = (0, 3, 0), the x component implicit with coefficient 0.
+  EXPECT_NEAR(c.state.velocity[0].boundary[b], 0.0, 1e-15);
+  EXPECT_NEAR(c.state.velocity[1].boundary[b], 3.0, 1e-15);
+  EXPECT_NEAR(c.state.velocity[0].bcs[p].internal[0], 0.0, 1e-15);
+  EXPECT_NEAR(c.state.velocity[1].bcs[p].internal[0], 1.0, 1e-15);
+  EXPECT_FALSE(slip->extrapolates_pressure());
+}
+
+TEST(FlowBoundary, FarFieldSwitchesByTheSignOfTheFreeStream) {
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  // Free stream along +x enters through x_min (outward normal −x).
+  auto inflow = make_flow_boundary("far-field", std::nullopt, std::nullopt, Vec3(1, 0, 0), "test");
+  inflow->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].kind, BcKind::fixed_value);
+  EXPECT_EQ(c.state.pressure.bcs[p].kind, BcKind::fixed_gradient);
+  auto outflow = make_flow_boundary("far-field", std::nullopt, 5.0, Vec3(-1, 0, 0), "test");
+  outflow->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].kind, BcKind::fixed_gradient);
+  EXPECT_EQ(c.state.pressure.bcs[p].kind, BcKind::fixed_value);
+  EXPECT_EQ(c.state.pressure.bcs[p].value[0], 5.0);
+}
+
+TEST(FlowBoundary, OutletFixesPressure) {
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  auto outlet = make_flow_boundary("outlet", std::nullopt, 2.5, Vec3::Zero(), "test");
+  outlet->update(c.g, p, c.state);
+  EXPECT_TRUE(outlet->fixes_pressure());
+  EXPECT_EQ(c.state.pressure.bcs[p].value[0], 2.5);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].kind, BcKind::fixed_gradient);
+}
+
+TEST(FlowBoundary, PrescribedVelocityEvaluatesAtFaceCentroids) {
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  auto bc = make_prescribed_velocity_boundary(
+      c.mesh, p, [](const Vec3& x) { return Vec3(x.y(), x.z(), 7.0); });
+  bc->update(c.g, p, c.state);
+  EXPECT_NEAR(c.state.velocity[0].bcs[p].value[0], 0.5, 1e-15);
+  EXPECT_NEAR(c.state.velocity[2].bcs[p].value[0], 7.0, 1e-15);
+}
+
+TEST(FlowBoundary, OversetIsNotAFlowConditionYet) {
+  EXPECT_THROW(make_flow_boundary("overset", std::nullopt, std::nullopt, Vec3::Zero(),
+                                  "grid 'o', patch 'outer'"),
+               InputError);
+}
+
+}  // namespace
+}  // namespace oversea
