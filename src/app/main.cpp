@@ -2,9 +2,12 @@
 // turns every oversea::Error into its message and exit status (DESIGN.md).
 #include <mpi.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <string>
+#include <thread>
 
 #include "app/CommandLine.hpp"
 #include "core/Communicator.hpp"
@@ -48,24 +51,28 @@ int main(int argc, char** argv) {
   const oversea::Communicator comm;
   oversea::Log log(std::cout, comm.rank() == 0);
   int status = 0;
+  std::string message;
   try {
     const auto cl = oversea::parse_command_line(std::vector<std::string>(argv + 1, argv + argc));
     status = dispatch(cl, comm, log);
   } catch (const oversea::Error& e) {
-    // Every rank reads the same input, so input errors are identical on all
-    // ranks and rank 0 speaks for them; other failures may be rank-local.
-    if (comm.rank() == 0 || e.status() != oversea::ExitStatus::bad_input) {
-      std::cerr << "oversea: error: " << e.what() << '\n';
-    }
+    message = std::string("oversea: error: ") + e.what();
     status = static_cast<int>(e.status());
   } catch (const std::exception& e) {
-    std::cerr << "oversea: internal error: " << e.what() << '\n';
+    message = std::string("oversea: internal error: ") + e.what();
     status = static_cast<int>(oversea::ExitStatus::internal);
   }
-  if (status != 0 && comm.size() > 1) {
-    // Another rank may be waiting in a collective: end them all with our status.
-    std::cerr.flush();
-    MPI_Abort(comm.raw(), status);
+  if (status != 0) {
+    if (comm.size() > 1 && comm.rank() != 0) {
+      // Every rank reads the same input, so rank 0 usually fails alike and
+      // speaks for all; give it time to print and abort the job. A failure of
+      // this rank alone is printed after the pause.
+      std::this_thread::sleep_for(std::chrono::seconds(2));
+      std::cerr << "[rank " << comm.rank() << "] ";
+    }
+    std::cerr << message << '\n' << std::flush;
+    if (comm.size() > 1)
+      MPI_Abort(comm.raw(), status);
   }
   return status;
 }

@@ -91,16 +91,24 @@ class FarField final : public FlowBoundary {
   FarField(const Vec3& free_stream, Real pressure)
       : m_free_stream(free_stream), m_pressure(pressure) {}
   void update(const FvGeometry& g, Index p, FlowState& s) const override {
+    // One kind per patch, so both cases are written as linear conditions:
+    // φ_f = 0·φ_P + φ_b (fixed) or 1·φ_P + 0 (zero gradient), face by face.
     const Patch& patch = g.patches[p];
+    std::array<PatchBc*, 4> bcs = {&s.velocity[0].bcs[p], &s.velocity[1].bcs[p],
+                                   &s.velocity[2].bcs[p], &s.pressure.bcs[p]};
+    for (PatchBc* bc : bcs) {
+      bc->kind = BcKind::linear;
+      bc->internal.resize(bc->value.size());
+    }
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
       const Index k = f - patch.first_face;
       const bool inflow = m_free_stream.dot(g.area[f]) < 0;
       for (int i = 0; i < 3; ++i) {
-        s.velocity[i].bcs[p].kind = inflow ? BcKind::fixed_value : BcKind::fixed_gradient;
-        s.velocity[i].bcs[p].value[k] = inflow ? m_free_stream[i] : 0.0;
+        bcs[i]->internal[k] = inflow ? 0.0 : 1.0;
+        bcs[i]->value[k] = inflow ? m_free_stream[i] : 0.0;
       }
-      s.pressure.bcs[p].kind = inflow ? BcKind::fixed_gradient : BcKind::fixed_value;
-      s.pressure.bcs[p].value[k] = inflow ? 0.0 : m_pressure;
+      bcs[3]->internal[k] = inflow ? 1.0 : 0.0;
+      bcs[3]->value[k] = inflow ? 0.0 : m_pressure;
     }
   }
   bool fixes_pressure() const override { return m_free_stream.squaredNorm() > 0; }

@@ -34,6 +34,15 @@ Real normalised_residual(const Communicator& comm, const FvGeometry& g, const Fa
   return comm.sum(res) / (comm.sum(norm) + 1e-20);
 }
 
+// Whether face k of patch p has a prescribed pressure (fixed value, or a
+// linear condition without dependence on the cell value).
+bool pressure_fixed_at(const ScalarField& p, Index patch, Index k) {
+  const PatchBc& bc = p.bcs[patch];
+  if (bc.kind == BcKind::fixed_value)
+    return true;
+  return bc.kind == BcKind::linear && bc.internal[k] == 0.0;
+}
+
 Real face_interpolate(const FvGeometry& g, const std::vector<Real>& v, Index f) {
   return g.weight[f] * v[g.owner[f]] + (1 - g.weight[f]) * v[g.neighbour[f]];
 }
@@ -289,7 +298,9 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
       const Index b = g.boundary_index(f);
       Vec3 uf;
-      if (m_state.velocity[0].bcs[p].kind != BcKind::fixed_gradient) {
+      // Where the pressure is fixed the flux follows from momentum (H/A) and
+      // the pressure correction; elsewhere the velocity condition sets it.
+      if (!pressure_fixed_at(m_state.pressure, p, f - patch.first_face)) {
         for (int i = 0; i < 3; ++i)
           uf[i] = m_state.velocity[i].boundary[b];
       } else {
@@ -341,7 +352,7 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
         const Patch& patch = g.patches[pi];
         for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
           m_state.flux[f] = flux_star[f];
-          if (p.bcs[pi].kind == BcKind::fixed_value) {
+          if (pressure_fixed_at(p, pi, f - patch.first_face)) {
             m_state.flux[f] -= r_a_face[f] * g.diffusion_coefficient[f] *
                                (p.boundary[g.boundary_index(f)] - p.cells[g.owner[f]]);
           }

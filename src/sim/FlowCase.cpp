@@ -85,7 +85,7 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution"});
+    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -94,6 +94,12 @@ FlowCase read_flow_case(const CaseSection& root) {
                          std::to_string(spec.reynolds));
       }
       spec.data_file = v->required<std::string>("data");
+    } else if (spec.type == "cylinder") {
+      spec.diameter = v->required<double>("diameter", Range::positive());
+      spec.speed = v->required<double>("speed", Range::positive());
+      spec.span = v->required<double>("span", Range::positive());
+      spec.wall_patch = v->optional<std::string>("wall", "wall");
+      spec.analysis_start = v->optional<double>("analysis_start", 0.0, Range::non_negative());
     } else {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (!c.pimple.steady) {

@@ -18,6 +18,11 @@ struct VerificationSpec {
   int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
   int levels = 3;         ///< manufactured-solution: grids, each refined by 2
+  // cylinder: reference quantities, the wall patch, and for shedding the time
+  // from which the force history is analysed.
+  Real diameter = 1.0, speed = 1.0, span = 1.0;
+  std::string wall_patch = "wall";
+  Real analysis_start = 0.0;
 };
 
 /// Everything `oversea run` needs beyond the grids.

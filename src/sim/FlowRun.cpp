@@ -11,6 +11,7 @@
 #include "linalg/DofNumbering.hpp"
 #include "linalg/PetscMatrix.hpp"
 #include "mesh/Partition.hpp"
+#include "sim/CylinderMetrics.hpp"
 #include "sim/GhiaComparison.hpp"
 #include "sim/GridFlow.hpp"
 #include "sim/VtkWriter.hpp"
@@ -104,6 +105,20 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
   long long pressure_iterations = 0;
   OuterIterationReport last;
   bool converged = false;
+  // A cylinder case records its force coefficients every step.
+  const bool cylinder = flow.verification && flow.verification->type == "cylinder";
+  CylinderReference cylinder_ref;
+  Index cylinder_patch = -1;
+  std::vector<Real> history_t, history_cd, history_cl;
+  if (cylinder) {
+    cylinder_ref = {flow.verification->diameter, flow.verification->speed, flow.verification->span,
+                    flow.fluid.density};
+    cylinder_patch = local.topology.find_patch(flow.verification->wall_patch);
+    if (cylinder_patch < 0) {
+      throw InputError("verification.wall: grid '" + grid.name + "' has no patch '" +
+                       flow.verification->wall_patch + "'");
+    }
+  }
   FlowState last_good = solver.state();
   double last_good_time = 0;
   try {
@@ -136,6 +151,13 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
                  std::to_string(last.pressure_iterations));
       }
       pressure_iterations += last.pressure_iterations;
+      if (cylinder) {
+        Real cd, cl;
+        cylinder_force_coefficients(solver, cylinder_patch, cylinder_ref, cd, cl);
+        history_t.push_back(time);
+        history_cd.push_back(cd);
+        history_cl.push_back(cl);
+      }
       if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
         write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time, step);
       }
@@ -181,6 +203,29 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
       static_cast<double>(pressure_iterations) / std::max(1, std::min(step, flow.steps));
   const double cells = static_cast<double>(comm.sum(std::int64_t{local.topology.n_owned_cells}));
   j["us_per_cell_per_outer_iteration"] = outer_total > 0 ? 1e6 * wall / (cells * outer_total) : 0.0;
+  if (cylinder && flow.pimple.steady) {
+    j["cd"] = history_cd.back();
+    j["cl"] = history_cl.back();
+    j["recirculation_length"] = recirculation_length(solver, cylinder_ref, comm);
+    log.info("cylinder: Cd " + fixed(history_cd.back(), 4) + ", Cl " + fixed(history_cl.back(), 3) +
+             ", recirculation length L/D " + fixed(j.at("recirculation_length").number(), 4));
+  } else if (cylinder) {
+    SheddingStatistics st;
+    if (shedding_statistics(history_t, history_cd, history_cl, flow.verification->analysis_start,
+                            cylinder_ref, st)) {
+      j["cd_mean"] = st.cd_mean;
+      j["cl_amplitude"] = st.cl_amplitude;
+      j["cl_rms"] = st.cl_rms;
+      j["strouhal"] = st.strouhal;
+      j["shedding_periods"] = st.periods;
+      log.info("cylinder: mean Cd " + fixed(st.cd_mean, 4) + ", Cl amplitude " +
+               fixed(st.cl_amplitude, 4) + ", St " + fixed(st.strouhal, 4) + " over " +
+               std::to_string(st.periods) + " periods");
+    } else {
+      log.warn("cylinder: fewer than two shedding periods after t = " +
+               fixed(flow.verification->analysis_start) + "; no Strouhal number");
+    }
+  }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =
         compare_with_ghia(solver, local, case_directory / flow.verification->data_file,

@@ -49,6 +49,18 @@ class CavityTest(unittest.TestCase):
                                delta=1e-3 * one["final_residual_u"])
 
 
+class CylinderTest(unittest.TestCase):
+    def test_re40_drag_and_wake_within_the_reference_spread(self):
+        # References: Cd 1.50-1.58, L/D 2.10-2.35 (shared/reference/cylinder_unbounded.json).
+        flow = run_case("verification/cylinder-re40.yaml", "grids.cylinder.generator.n_around=64")["flow"]
+        self.assertTrue(flow["converged"], flow)
+        self.assertGreaterEqual(flow["cd"], 1.50)
+        self.assertLessEqual(flow["cd"], 1.58)
+        self.assertGreaterEqual(flow["recirculation_length"], 2.10)
+        self.assertLessEqual(flow["recirculation_length"], 2.35)
+        self.assertLess(abs(flow["cl"]), 1e-6)
+
+
 class FailureTest(unittest.TestCase):
     def test_diverging_run_exits_3_and_keeps_the_last_good_fields(self):
         import json

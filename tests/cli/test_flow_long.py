@@ -15,6 +15,13 @@ class ManufacturedSolutionFullTest(unittest.TestCase):
                 self.assertGreaterEqual(flow[key], 1.8, f"{case}: {key} = {flow[key]}")
 
 
+class CylinderFullTest(unittest.TestCase):
+    def test_re40(self):
+        flow = run_case("verification/cylinder-re40.yaml")["flow"]
+        self.assertTrue(1.50 <= flow["cd"] <= 1.58, flow["cd"])
+        self.assertTrue(2.10 <= flow["recirculation_length"] <= 2.35, flow["recirculation_length"])
+
+
 class CavityFullTest(unittest.TestCase):
     def test_re100_129(self):
         flow = run_case("verification/cavity-re100.yaml")["flow"]
