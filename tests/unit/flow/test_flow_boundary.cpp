@@ -75,13 +75,18 @@ TEST(FlowBoundary, FarFieldSwitchesByTheSignOfTheFreeStream) {
   // Free stream along +x enters through x_min (outward normal −x).
   auto inflow = make_flow_boundary("far-field", std::nullopt, std::nullopt, Vec3(1, 0, 0), "test");
   inflow->update(c.g, p, c.state);
-  EXPECT_EQ(c.state.velocity[0].bcs[p].kind, BcKind::fixed_value);
-  EXPECT_EQ(c.state.pressure.bcs[p].kind, BcKind::fixed_gradient);
+  // Per face: the free stream is fixed where it enters, p where it leaves.
+  EXPECT_EQ(c.state.velocity[0].bcs[p].kind, BcKind::linear);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].internal[0], 0.0);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].value[0], 1.0);
+  EXPECT_EQ(c.state.pressure.bcs[p].internal[0], 1.0);
   auto outflow = make_flow_boundary("far-field", std::nullopt, 5.0, Vec3(-1, 0, 0), "test");
   outflow->update(c.g, p, c.state);
-  EXPECT_EQ(c.state.velocity[0].bcs[p].kind, BcKind::fixed_gradient);
-  EXPECT_EQ(c.state.pressure.bcs[p].kind, BcKind::fixed_value);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].internal[0], 1.0);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].value[0], 0.0);
+  EXPECT_EQ(c.state.pressure.bcs[p].internal[0], 0.0);
   EXPECT_EQ(c.state.pressure.bcs[p].value[0], 5.0);
+  EXPECT_TRUE(outflow->fixes_pressure());
 }
 
 TEST(FlowBoundary, OutletFixesPressure) {
