@@ -22,7 +22,7 @@ flow:
   kinematic_viscosity: 0.01
 time:
   mode: steady
-  steps: 3000
+  steps: 6000
   tolerance: 1.0e-7
 solver:
   convection: linear-upwind

@@ -138,7 +138,37 @@ class PrescribedVelocity final : public FlowBoundary {
   std::vector<Vec3> m_face_velocity;
 };
 
+// Velocity given as a function of position and time; p zero-gradient.
+class UnsteadyPrescribedVelocity final : public FlowBoundary {
+ public:
+  UnsteadyPrescribedVelocity(std::vector<Vec3> face_centres,
+                             std::function<Vec3(const Vec3&, Real)> velocity)
+      : m_face_centres(std::move(face_centres)), m_velocity(std::move(velocity)) {}
+  void update(const FvGeometry&, Index p, FlowState& s) const override {
+    for (std::size_t k = 0; k < m_face_centres.size(); ++k) {
+      const Vec3 u = m_velocity(m_face_centres[k], s.time);
+      for (int i = 0; i < 3; ++i) {
+        s.velocity[i].bcs[p].kind = BcKind::fixed_value;
+        s.velocity[i].bcs[p].value[k] = u[i];
+      }
+    }
+    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
+  }
+
+ private:
+  std::vector<Vec3> m_face_centres;
+  std::function<Vec3(const Vec3&, Real)> m_velocity;
+};
+
 }  // namespace
+
+std::unique_ptr<FlowBoundary> make_prescribed_velocity_boundary(
+    const LocalMesh& mesh, Index patch, std::function<Vec3(const Vec3&, Real)> velocity) {
+  const Patch& p = mesh.topology.patches[patch];
+  std::vector<Vec3> centres(mesh.geometry.face_centre.begin() + p.first_face,
+                            mesh.geometry.face_centre.begin() + p.first_face + p.n_faces);
+  return std::make_unique<UnsteadyPrescribedVelocity>(std::move(centres), std::move(velocity));
+}
 
 std::unique_ptr<FlowBoundary> make_prescribed_velocity_boundary(
     const LocalMesh& mesh, Index patch, const std::function<Vec3(const Vec3&)>& velocity) {

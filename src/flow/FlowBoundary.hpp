@@ -21,6 +21,7 @@ struct FlowState {
   std::array<ScalarField, 3> velocity;
   ScalarField pressure;    ///< kinematic pressure p/ρ [m²/s²]
   std::vector<Real> flux;  ///< volume flux per face [m³/s]
+  Real time = 0;           ///< time level being solved for [s]
 };
 
 /// One patch's flow boundary condition.
@@ -44,6 +45,11 @@ class FlowBoundary {
 /// centroids once, at construction): manufactured and exact solutions.
 std::unique_ptr<FlowBoundary> make_prescribed_velocity_boundary(
     const LocalMesh& mesh, Index patch, const std::function<Vec3(const Vec3&)>& velocity);
+
+/// A wall/inlet whose velocity is a function of position and time, evaluated
+/// at the face centroids at the time level being solved for.
+std::unique_ptr<FlowBoundary> make_prescribed_velocity_boundary(
+    const LocalMesh& mesh, Index patch, std::function<Vec3(const Vec3&, Real)> velocity);
 
 /// Builds the condition of a patch of boundary type `type` (the names of
 /// sim's boundary_types()), with an optional wall/inlet velocity and outlet

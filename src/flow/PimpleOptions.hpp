@@ -19,6 +19,9 @@ struct PimpleOptions {
   int pressure_correctors = 2;  ///< pressure solves per outer iteration
   int non_orthogonal_correctors = 0;
   bool momentum_predictor = true;
+  /// SIMPLEC: V/(A + Σ a_N) in the pressure equation instead of V/A; needed
+  /// for converging outer iterations when the time term does not dominate.
+  bool consistent = false;
   Real velocity_relaxation = 1.0;  ///< implicit, on the momentum matrix
   Real pressure_relaxation = 1.0;  ///< explicit, on p after each outer iteration
   Real outer_tolerance = 1e-6;     ///< stop outer iterations when all residuals are below it

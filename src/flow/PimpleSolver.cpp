@@ -112,6 +112,8 @@ void PimpleSolver::initialise(const std::function<Vec3(const Vec3&)>& velocity,
     m_old[i] = m_old_old[i] = m_state.velocity[i].cells;
   m_old_flux = m_old_old_flux = m_state.flux;
   m_steps_taken = 0;
+  m_time = 0;
+  m_state.time = 0;
 }
 
 Vec3 PimpleSolver::velocity(Index c) const {
@@ -169,6 +171,7 @@ OuterIterationReport PimpleSolver::step(Real dt) {
     for (int i = 0; i < 3; ++i)
       m_old[i] = m_state.velocity[i].cells;
     m_old_flux = m_state.flux;
+    m_state.time = m_time + dt;
     int velocity_iterations = 0, pressure_iterations = 0;
     for (int k = 0; k < m_options.outer_iterations; ++k) {
       report = outer_iteration(dt, true);
@@ -185,6 +188,8 @@ OuterIterationReport PimpleSolver::step(Real dt) {
     report = outer_iteration(dt, false);
   }
   ++m_steps_taken;
+  if (transient)
+    m_time += dt;
   return report;
 }
 
@@ -244,72 +249,107 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
 
   // V/A per cell: the same for all components (their diagonals differ only in
   // boundary terms that are identical for every component here).
-  std::vector<Real> r_a(g.n_cells, 0.0);
-  for (Index c = 0; c < n; ++c)
-    r_a[c] = g.volume[c] / momentum[0].diagonal[c];
-  exchange(r_a);
-  std::array<std::vector<Real>, 3> h_by_a;
-  for (int i = 0; i < 3; ++i) {
-    const std::vector<Real> offdiag =
-        off_diagonal_product(g, momentum[i], m_state.velocity[i].cells);
-    h_by_a[i].assign(g.n_cells, 0.0);
-    for (Index c = 0; c < n; ++c) {
-      h_by_a[i][c] = (momentum[i].source[c] - offdiag[c]) / momentum[i].diagonal[c];
+  // V/A per cell: the same for all components (their diagonals differ only in
+  // boundary terms that are identical for every component here). The
+  // consistent variant (SIMPLEC, Van Doormaal & Raithby 1984) uses
+  // V/(A + Σ_N a_N) instead, since SIMPLE's neglect of the neighbours'
+  // corrections diverges in outer iterations once they outweigh the time term.
+  std::vector<Real> r_a(g.n_cells, 0.0), r_a_simple(g.n_cells, 0.0);
+  {
+    std::vector<Real> row_sum(momentum[0].diagonal);
+    for (Index f = 0; f < g.n_internal_faces; ++f) {
+      row_sum[g.owner[f]] += momentum[0].upper[f];
+      if (g.neighbour[f] < n)
+        row_sum[g.neighbour[f]] += momentum[0].lower[f];
     }
-    exchange(h_by_a[i]);
+    for (Index c = 0; c < n; ++c) {
+      r_a_simple[c] = g.volume[c] / momentum[0].diagonal[c];
+      r_a[c] = m_options.consistent ? g.volume[c] / row_sum[c] : r_a_simple[c];
+    }
   }
+  exchange(r_a);
+  exchange(r_a_simple);
   for (int i = 0; i < 3; ++i)
     update_boundary_values(g, m_state.velocity[i]);
 
-  // Predicted face flux φ* = (H/A)_f·S_f + corrections that keep it independent
-  // of Δt and of the relaxation factor at convergence.
+  // H/A from the current velocity and the predicted face flux
+  // φ* = (H/A)_f·S_f + corrections that keep it independent of Δt and of the
+  // relaxation factor at convergence; redone before every pressure corrector
+  // (PISO), since H depends on the corrected velocity.
+  std::array<std::vector<Real>, 3> h_by_a;
   std::vector<Real> flux_star(g.n_faces, 0.0);
   const std::vector<Real> previous_flux = m_state.flux;
-  for (Index f = 0; f < g.n_internal_faces; ++f) {
-    Vec3 hf;
-    for (int i = 0; i < 3; ++i)
-      hf[i] = face_interpolate(g, h_by_a[i], f);
-    Real phi = hf.dot(g.area[f]);
-    const Real raf = face_interpolate(g, r_a, f);
-    if (transient) {
-      auto face_velocity_flux = [&](const std::array<std::vector<Real>, 3>& u) {
+  auto predict = [&]() {
+    for (int i = 0; i < 3; ++i) {
+      const std::vector<Real> offdiag =
+          off_diagonal_product(g, momentum[i], m_state.velocity[i].cells);
+      h_by_a[i].assign(g.n_cells, 0.0);
+      for (Index c = 0; c < n; ++c) {
+        h_by_a[i][c] = (momentum[i].source[c] - offdiag[c]) / momentum[i].diagonal[c];
+        if (m_options.consistent)
+          h_by_a[i][c] -= (r_a_simple[c] - r_a[c]) * grad_p[c][i];
+      }
+      exchange(h_by_a[i]);
+    }
+    for (Index f = 0; f < g.n_internal_faces; ++f) {
+      Vec3 hf;
+      for (int i = 0; i < 3; ++i)
+        hf[i] = face_interpolate(g, h_by_a[i], f);
+      Real phi = hf.dot(g.area[f]);
+      const Index o = g.owner[f], nb = g.neighbour[f];
+      if (m_options.consistent) {
+        // Face form of the cell term above, compact like the pressure equation.
+        const Real dr = face_interpolate(g, r_a, f) - face_interpolate(g, r_a_simple, f);
+        const Vec3 face_grad = g.weight[f] * grad_p[o] + (1 - g.weight[f]) * grad_p[nb];
+        const Vec3 interpolated = g.weight[f] * (r_a_simple[o] - r_a[o]) * grad_p[o] +
+                                  (1 - g.weight[f]) * (r_a_simple[nb] - r_a[nb]) * grad_p[nb];
+        phi += interpolated.dot(g.area[f]);
+        phi += dr * (g.diffusion_coefficient[f] *
+                         (m_state.pressure.cells[nb] - m_state.pressure.cells[o]) +
+                     g.non_orthogonal[f].dot(face_grad));
+      }
+      const Real raf = face_interpolate(g, r_a_simple, f);
+      if (transient) {
+        auto face_velocity_flux = [&](const std::array<std::vector<Real>, 3>& u) {
+          Vec3 uf;
+          for (int i = 0; i < 3; ++i)
+            uf[i] = face_interpolate(g, u[i], f);
+          return uf.dot(g.area[f]);
+        };
+        const Real correction0 = m_old_flux[f] - face_velocity_flux(m_old);
+        Real ddt = correction0 / dt;
+        if (scheme == TimeScheme::bdf2) {
+          ddt =
+              (2.0 * correction0 - 0.5 * (m_old_old_flux[f] - face_velocity_flux(m_old_old))) / dt;
+        }
+        phi += raf * ddt;
+      }
+      if (alpha_u < 1.0) {
         Vec3 uf;
         for (int i = 0; i < 3; ++i)
-          uf[i] = face_interpolate(g, u[i], f);
-        return uf.dot(g.area[f]);
-      };
-      const Real correction0 = m_old_flux[f] - face_velocity_flux(m_old);
-      Real ddt = correction0 / dt;
-      if (scheme == TimeScheme::bdf2) {
-        ddt = (2.0 * correction0 - 0.5 * (m_old_old_flux[f] - face_velocity_flux(m_old_old))) / dt;
+          uf[i] = face_interpolate(g, previous[i], f);
+        phi += (1.0 - alpha_u) * (previous_flux[f] - uf.dot(g.area[f]));
       }
-      phi += raf * ddt;
+      flux_star[f] = phi;
     }
-    if (alpha_u < 1.0) {
-      Vec3 uf;
-      for (int i = 0; i < 3; ++i)
-        uf[i] = face_interpolate(g, previous[i], f);
-      phi += (1.0 - alpha_u) * (previous_flux[f] - uf.dot(g.area[f]));
-    }
-    flux_star[f] = phi;
-  }
-  for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
-    const Patch& patch = g.patches[p];
-    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
-      const Index b = g.boundary_index(f);
-      Vec3 uf;
-      // Where the pressure is fixed the flux follows from momentum (H/A) and
-      // the pressure correction; elsewhere the velocity condition sets it.
-      if (!pressure_fixed_at(m_state.pressure, p, f - patch.first_face)) {
-        for (int i = 0; i < 3; ++i)
-          uf[i] = m_state.velocity[i].boundary[b];
-      } else {
-        for (int i = 0; i < 3; ++i)
-          uf[i] = h_by_a[i][g.owner[f]];
+    for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
+      const Patch& patch = g.patches[p];
+      for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+        const Index b = g.boundary_index(f);
+        Vec3 uf;
+        // Where the pressure is fixed the flux follows from momentum (H/A) and
+        // the pressure correction; elsewhere the velocity condition sets it.
+        if (!pressure_fixed_at(m_state.pressure, p, f - patch.first_face)) {
+          for (int i = 0; i < 3; ++i)
+            uf[i] = m_state.velocity[i].boundary[b];
+        } else {
+          for (int i = 0; i < 3; ++i)
+            uf[i] = h_by_a[i][g.owner[f]];
+        }
+        flux_star[f] = uf.dot(g.area[f]);
       }
-      flux_star[f] = uf.dot(g.area[f]);
     }
-  }
+  };
 
   std::vector<Real> r_a_face(g.n_faces);
   for (Index f = 0; f < g.n_faces; ++f) {
@@ -318,6 +358,7 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
   ScalarField& p = m_state.pressure;
   const std::vector<Real> p_before = p.cells;
   for (int corrector = 0; corrector < m_options.pressure_correctors; ++corrector) {
+    predict();
     for (int nonorth = 0; nonorth <= m_options.non_orthogonal_correctors; ++nonorth) {
       FaceMatrix pm(n, g.n_internal_faces);
       add_diffusion(g, r_a_face, p, grad_p, pm);

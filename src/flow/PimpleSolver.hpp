@@ -84,6 +84,7 @@ class PimpleSolver {
   std::array<std::vector<Real>, 3> m_old, m_old_old;  // velocity at previous steps
   std::vector<Real> m_old_flux, m_old_old_flux;
   int m_steps_taken = 0;
+  Real m_time = 0;  // time of the last completed step
   bool m_needs_reference = true;
   Index m_reference_cell = -1;  // owned cell holding global id 0 of this grid, or −1
   std::function<Vec3(const Vec3&)> m_body_force;

@@ -16,6 +16,7 @@
 #include "sim/ManufacturedSolution.hpp"
 #include "sim/MeshStage.hpp"
 #include "sim/OutputDirectory.hpp"
+#include "sim/TaylorGreen.hpp"
 
 namespace oversea {
 namespace {
@@ -174,6 +175,13 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       summary["flow"] = run_manufactured_solution(
           refined_levels(doc, root, grids, flow->verification->levels), *flow, comm, log);
       summary["solver"] = "SIMPLE";
+    } else if (mode != Mode::mesh && flow && flow->verification &&
+               flow->verification->type == "taylor-green") {
+      if (grids.size() != 1)
+        throw InputError("a Taylor-Green study runs on one grid");
+      summary["flow"] =
+          run_taylor_green(grids.front(), *flow, flow->verification->levels, comm, log);
+      summary["solver"] = "PIMPLE";
     } else if (mode != Mode::mesh && flow) {
       const std::filesystem::path case_dir =
           mode == Mode::demo ? std::filesystem::path(".") : args.case_file.parent_path();

@@ -59,6 +59,7 @@ FlowCase read_flow_case(const CaseSection& root) {
     p.non_orthogonal_correctors = s->optional<int>(
         "non_orthogonal_correctors", p.non_orthogonal_correctors, Range::non_negative());
     p.momentum_predictor = s->optional<bool>("momentum_predictor", p.momentum_predictor);
+    p.consistent = s->optional<bool>("consistent", !p.steady);
     const Real default_u = p.steady ? 0.7 : 1.0;
     const Real default_p = p.steady ? 0.3 : 1.0;
     p.velocity_relaxation =
@@ -77,6 +78,7 @@ FlowCase read_flow_case(const CaseSection& root) {
     c.momentum_solver = read_linear_solver(s->optional_section("momentum"), momentum_defaults());
     s->finish();
   } else {
+    c.pimple.consistent = !c.pimple.steady;
     c.pimple.velocity_relaxation = c.pimple.steady ? 0.7 : 1.0;
     c.pimple.pressure_relaxation = c.pimple.steady ? 0.3 : 1.0;
     c.pressure_solver = pressure_defaults();
@@ -85,7 +87,8 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder"});
+    spec.type =
+        v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "taylor-green"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -100,6 +103,12 @@ FlowCase read_flow_case(const CaseSection& root) {
       spec.span = v->required<double>("span", Range::positive());
       spec.wall_patch = v->optional<std::string>("wall", "wall");
       spec.analysis_start = v->optional<double>("analysis_start", 0.0, Range::non_negative());
+    } else if (spec.type == "taylor-green") {
+      spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
+      if (c.pimple.steady) {
+        throw InputError(v->where("type") + ": " + v->path() +
+                         ": the Taylor-Green vortex decays in time; set time.mode: transient");
+      }
     } else {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (!c.pimple.steady) {

@@ -49,6 +49,14 @@ class CavityTest(unittest.TestCase):
                                delta=1e-3 * one["final_residual_u"])
 
 
+class TaylorGreenTest(unittest.TestCase):
+    def test_bdf2_is_second_order_in_time(self):
+        # 32² cells: the Rhie-Chow flux carries an O(h² dt) term that would
+        # mask the temporal order on a coarser grid (16² gives 1.1).
+        flow = run_case("verification/taylor-green.yaml", "grids.box.generator.cells=[32,32,1]")["flow"]
+        self.assertGreaterEqual(flow["observed_order_time"], 1.8)
+
+
 class CylinderTest(unittest.TestCase):
     def test_re40_drag_and_wake_within_the_reference_spread(self):
         # References: Cd 1.50-1.58, L/D 2.10-2.35 (shared/reference/cylinder_unbounded.json).

@@ -15,6 +15,12 @@ class ManufacturedSolutionFullTest(unittest.TestCase):
                 self.assertGreaterEqual(flow[key], 1.8, f"{case}: {key} = {flow[key]}")
 
 
+class TaylorGreenFullTest(unittest.TestCase):
+    def test_order_in_time_on_64(self):
+        flow = run_case("verification/taylor-green.yaml")["flow"]
+        self.assertGreaterEqual(flow["observed_order_time"], 1.9)
+
+
 class CylinderFullTest(unittest.TestCase):
     def test_re40(self):
         flow = run_case("verification/cylinder-re40.yaml")["flow"]
