@@ -11,6 +11,7 @@ function(oversea_unit_tests module)
   endif()
   add_executable(unit_${module} ${sources})
   target_link_libraries(unit_${module} PRIVATE oversea_test_main oversea_${module} oversea_warnings ${ARGN})
+  target_include_directories(unit_${module} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_definitions(unit_${module} PRIVATE
     OVERSEA_SOURCE_DIR="${PROJECT_SOURCE_DIR}" OVERSEA_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(unit_${module} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")

@@ -11,24 +11,11 @@ void set_patch(ScalarField& phi, Index p, BcKind kind, Real value) {
   std::fill(bc.value.begin(), bc.value.end(), value);
 }
 
-// No-slip wall moving with a fixed velocity (a lid); p zero-gradient.
-class Wall final : public FlowBoundary {
+// Fixed velocity: a no-slip wall (moving with that velocity, e.g. a lid) or
+// an inlet; p zero-gradient.
+class FixedVelocity final : public FlowBoundary {
  public:
-  explicit Wall(const Vec3& velocity) : m_velocity(velocity) {}
-  void update(const FvGeometry&, Index p, FlowState& s) const override {
-    for (int i = 0; i < 3; ++i)
-      set_patch(s.velocity[i], p, BcKind::fixed_value, m_velocity[i]);
-    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
-  }
-
- private:
-  Vec3 m_velocity;
-};
-
-// Fixed velocity inflow; p zero-gradient.
-class VelocityInlet final : public FlowBoundary {
- public:
-  explicit VelocityInlet(const Vec3& velocity) : m_velocity(velocity) {}
+  explicit FixedVelocity(const Vec3& velocity) : m_velocity(velocity) {}
   void update(const FvGeometry&, Index p, FlowState& s) const override {
     for (int i = 0; i < 3; ++i)
       set_patch(s.velocity[i], p, BcKind::fixed_value, m_velocity[i]);
@@ -186,9 +173,9 @@ std::unique_ptr<FlowBoundary> make_flow_boundary(const std::string& type,
                                                  const Vec3& free_stream,
                                                  const std::string& where) {
   if (type == "wall")
-    return std::make_unique<Wall>(velocity.value_or(Vec3::Zero()));
+    return std::make_unique<FixedVelocity>(velocity.value_or(Vec3::Zero()));
   if (type == "inlet")
-    return std::make_unique<VelocityInlet>(velocity.value_or(free_stream));
+    return std::make_unique<FixedVelocity>(velocity.value_or(free_stream));
   if (type == "outlet" || type == "opening")
     return std::make_unique<PressureOutlet>(pressure.value_or(0.0));
   if (type == "slip" || type == "symmetry" || type == "empty")

@@ -8,46 +8,26 @@
 #include "fv/Operators.hpp"
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/Partition.hpp"
+#include "support/HexBox.hpp"
 
 namespace oversea {
 namespace {
 
 // nx×ny×nz box of hexahedra on [0,1]³ with optional random interior-point
-// perturbation (a skewed, non-orthogonal grid); one patch "walls".
-// `shear` maps the whole box affinely (planar faces, non-orthogonal cells).
+// perturbation (a skewed grid with warped faces); `shear` maps the whole box
+// affinely (planar faces, non-orthogonal cells).
 LocalMesh box(int nx, int ny, int nz, Real jitter = 0.0, const Mat3& shear = Mat3::Identity()) {
-  MeshBuilder b;
   std::mt19937 rng(7);
   std::uniform_real_distribution<Real> u(-jitter, jitter);
-  auto id = [&](int i, int j, int k) { return Index((k * (ny + 1) + j) * (nx + 1) + i); };
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i) {
-        Vec3 x(Real(i) / nx, Real(j) / ny, Real(k) / nz);
-        const bool interior = i > 0 && i < nx && j > 0 && j < ny && k > 0 && k < nz;
-        if (interior)
-          x += Vec3(u(rng) / nx, u(rng) / ny, u(rng) / nz);
-        b.add_point(shear * x);
-      }
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::vector<Index> c = {
-            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
-            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
-        b.add_cell(CellShape::hexahedron, c);
-        const auto faces = local_faces(CellShape::hexahedron);
-        const bool on[6] = {k == 0, k == nz - 1, j == 0, i == nx - 1, j == ny - 1, i == 0};
-        for (int lf = 0; lf < 6; ++lf) {
-          if (!on[lf])
-            continue;
-          std::vector<Index> loop;
-          for (int q : faces[lf])
-            loop.push_back(c[q]);
-          b.add_boundary_face(loop, "walls");
-        }
-      }
-  const MeshTopology t = b.build("box");
+  auto move = [&](const Vec3& x, int i, int j, int k) {
+    Vec3 y = x;
+    const bool interior = i > 0 && i < nx && j > 0 && j < ny && k > 0 && k < nz;
+    if (interior)
+      y += Vec3(u(rng) / nx, u(rng) / ny, u(rng) / nz);
+    return Vec3(shear * y);
+  };
+  const MeshTopology t = test::hex_box(test::linspace(0, 1, nx), test::linspace(0, 1, ny),
+                                       test::linspace(0, 1, nz), move);
   const MeshGeometry g = compute_geometry(t);
   return extract_local_mesh(t, g, std::vector<int>(t.n_cells(), 0), 0);
 }

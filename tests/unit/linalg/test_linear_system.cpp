@@ -31,6 +31,7 @@
 #include "mesh/HaloExchange.hpp"
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/Partition.hpp"
+#include "support/HexBox.hpp"
 
 namespace oversea {
 namespace {
@@ -81,41 +82,7 @@ struct Box {
 Box make_box(const Communicator& comm, std::vector<Real> xs, std::vector<Real> ys,
              std::vector<Real> zs) {
   Box box{std::move(xs), std::move(ys), std::move(zs), {}, {}, {}};
-  const int nx = box.nx(), ny = box.ny(), nz = box.nz();
-  MeshBuilder b;
-  auto id = [&](int i, int j, int k) { return Index((k * (ny + 1) + j) * (nx + 1) + i); };
-  for (int k = 0; k <= nz; ++k)
-    for (int j = 0; j <= ny; ++j)
-      for (int i = 0; i <= nx; ++i)
-        b.add_point(Vec3(box.xs[i], box.ys[j], box.zs[k]));
-  const auto faces = local_faces(CellShape::hexahedron);
-  for (int k = 0; k < nz; ++k)
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const std::vector<Index> c = {
-            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
-            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
-        b.add_cell(CellShape::hexahedron, c);
-        auto add = [&](int lf, const char* patch) {
-          std::vector<Index> loop;
-          for (int q : faces[lf])
-            loop.push_back(c[q]);
-          b.add_boundary_face(loop, patch);
-        };
-        if (k == 0)
-          add(0, "z_min");
-        if (k == nz - 1)
-          add(1, "z_max");
-        if (j == 0)
-          add(2, "y_min");
-        if (i == nx - 1)
-          add(3, "x_max");
-        if (j == ny - 1)
-          add(4, "y_max");
-        if (i == 0)
-          add(5, "x_min");
-      }
-  const MeshTopology global = b.build("box");
+  const MeshTopology global = test::hex_box(box.xs, box.ys, box.zs);
   const MeshGeometry geometry = compute_geometry(global);
   const auto ranks = partition_rcb(geometry.cell_centre, comm.size());
   box.local = extract_local_mesh(global, geometry, ranks, comm.rank());

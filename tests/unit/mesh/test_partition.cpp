@@ -8,46 +8,15 @@
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/MeshQuality.hpp"
 #include "mesh/Partition.hpp"
+#include "support/HexBox.hpp"
 
 namespace oversea {
 namespace {
 
 // n×n×n hexahedra on the unit cube with one boundary patch per side.
 MeshTopology cube(int n) {
-  MeshBuilder b;
-  auto id = [n](int i, int j, int k) { return Index((k * (n + 1) + j) * (n + 1) + i); };
-  for (int k = 0; k <= n; ++k)
-    for (int j = 0; j <= n; ++j)
-      for (int i = 0; i <= n; ++i)
-        b.add_point(Vec3(i, j, k) / n);
-  for (int k = 0; k < n; ++k)
-    for (int j = 0; j < n; ++j)
-      for (int i = 0; i < n; ++i) {
-        const std::vector<Index> c = {
-            id(i, j, k),     id(i + 1, j, k),     id(i + 1, j + 1, k),     id(i, j + 1, k),
-            id(i, j, k + 1), id(i + 1, j, k + 1), id(i + 1, j + 1, k + 1), id(i, j + 1, k + 1)};
-        b.add_cell(CellShape::hexahedron, c);
-        const auto faces = local_faces(CellShape::hexahedron);
-        auto add = [&](int lf, const char* patch) {
-          std::vector<Index> loop;
-          for (int q : faces[lf])
-            loop.push_back(c[q]);
-          b.add_boundary_face(loop, patch);
-        };
-        if (k == 0)
-          add(0, "z_min");
-        if (k == n - 1)
-          add(1, "z_max");
-        if (j == 0)
-          add(2, "y_min");
-        if (i == n - 1)
-          add(3, "x_max");
-        if (j == n - 1)
-          add(4, "y_max");
-        if (i == 0)
-          add(5, "x_min");
-      }
-  return b.build("cube");
+  const auto x = test::linspace(0, 1, n);
+  return test::hex_box(x, x, x);
 }
 
 TEST(Partition, RcbIsBalancedAndDeterministic) {
