@@ -174,7 +174,7 @@ OuterIterationReport PimpleSolver::step(Real dt) {
     m_state.time = m_time + dt;
     int velocity_iterations = 0, pressure_iterations = 0;
     for (int k = 0; k < m_options.outer_iterations; ++k) {
-      report = outer_iteration(dt, true);
+      report = outer_iteration(dt, true, k + 1 == m_options.outer_iterations);
       velocity_iterations += report.velocity_iterations;
       pressure_iterations += report.pressure_iterations;
       report.velocity_iterations = velocity_iterations;
@@ -185,7 +185,7 @@ OuterIterationReport PimpleSolver::step(Real dt) {
         break;
     }
   } else {
-    report = outer_iteration(dt, false);
+    report = outer_iteration(dt, false, true);
   }
   ++m_steps_taken;
   if (transient)
@@ -193,7 +193,7 @@ OuterIterationReport PimpleSolver::step(Real dt) {
   return report;
 }
 
-OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
+OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool last_outer) {
   const FvGeometry& g = m_geometry;
   const Index n = g.n_owned_cells;
   OuterIterationReport report;
@@ -243,7 +243,8 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
     report.velocity_residual[i] =
         normalised_residual(m_comm, g, with_pressure, m_state.velocity[i].cells);
     if (m_options.momentum_predictor) {
-      report.velocity_iterations += m_momentum_solver(with_pressure, m_state.velocity[i].cells);
+      report.velocity_iterations +=
+          m_momentum_solver(with_pressure, m_state.velocity[i].cells, last_outer);
     }
   }
 
@@ -377,7 +378,9 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient) {
       if (corrector == 0 && nonorth == 0) {
         report.pressure_residual = normalised_residual(m_comm, g, pm, p.cells);
       }
-      report.pressure_iterations += m_pressure_solver(pm, p.cells);
+      const bool final = last_outer && corrector + 1 == m_options.pressure_correctors &&
+                         nonorth == m_options.non_orthogonal_correctors;
+      report.pressure_iterations += m_pressure_solver(pm, p.cells, final);
       update_boundary_values(g, p);
       grad_p = pressure_gradient();
       // Conservative flux from the pressure solution: Σ_f φ_f = 0 per cell to

@@ -27,8 +27,10 @@ struct LinearSolveReport {
   Real initial_residual = 0;  ///< normalised as OpenFOAM does (scale-free)
 };
 
-/// Solves `m` for x (owned and ghost entries in, owned and ghost entries out).
-using ScalarSolver = std::function<int(const FaceMatrix& m, std::vector<Real>& x)>;
+/// Solves `m` for x (owned and ghost entries in, owned and ghost entries out)
+/// and returns the linear iterations. `final` marks the last solve of a time
+/// step, which a solver may take to a tighter tolerance (OpenFOAM's pFinal).
+using ScalarSolver = std::function<int(const FaceMatrix& m, std::vector<Real>& x, bool final)>;
 
 /// Residuals and work of one outer iteration.
 struct OuterIterationReport {
@@ -93,7 +95,7 @@ class PimpleSolver {
   void exchange(std::vector<Real>& cell_values) const;
   void exchange(std::vector<Vec3>& cell_vectors) const;
   std::vector<Vec3> pressure_gradient();
-  OuterIterationReport outer_iteration(Real dt, bool transient);
+  OuterIterationReport outer_iteration(Real dt, bool transient, bool last_outer);
   void correct_velocity(const std::array<std::vector<Real>, 3>& h_by_a,
                         const std::vector<Real>& r_a, const std::vector<Vec3>& grad_p);
   Real sum_over_ranks(Real value) const { return m_comm.sum(value); }

@@ -34,6 +34,10 @@ struct LinearSolverOptions {
   /// residual of the initial guess, in the KSP's default norm.
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-50;
+  /// Relative tolerance of the intermediate solves of a transient step (all
+  /// but its last), as OpenFOAM's relTol beside pFinal/UFinal; applied per
+  /// solve by the flow solver.
+  double intermediate_relative_tolerance = 0.01;
   int max_iterations = 1000;
   /// Keep the preconditioner (e.g. the AMG hierarchy) when only the values of
   /// the matrix change; it is rebuilt when the matrix's pattern changes or on

@@ -15,6 +15,8 @@ LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, Line
       s->optional<double>("relative_tolerance", o.relative_tolerance, Range::between(0, 1));
   o.absolute_tolerance =
       s->optional<double>("absolute_tolerance", o.absolute_tolerance, Range::non_negative());
+  o.intermediate_relative_tolerance = s->optional<double>(
+      "intermediate_relative_tolerance", o.intermediate_relative_tolerance, Range::between(0, 1));
   o.max_iterations = s->optional<int>("max_iterations", o.max_iterations, Range::at_least(1));
   o.reuse_preconditioner = s->optional<bool>("reuse_preconditioner", o.reuse_preconditioner);
   s->finish();

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "linalg/PetscSession.hpp"
 #include "mesh/Partition.hpp"
 
 namespace oversea {
@@ -66,11 +67,28 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
   }
   PimpleOptions options = flow.pimple;
   detect_two_d(grid, m_local, comm, options, log);
-  auto momentum = [this](const FaceMatrix& m, std::vector<Real>& x) {
+  // Transient steps take every solve but the step's last to the intermediate
+  // tolerance (OpenFOAM's relTol beside pFinal/UFinal); the outer iterations
+  // converge the rest. Steady runs use the final tolerance throughout.
+  const bool transient = !flow.pimple.steady;
+  auto set_tolerance = [transient](LinearSolver& s, const LinearSolverOptions& o, bool final) {
+    const Real rtol =
+        (transient && !final) ? o.intermediate_relative_tolerance : o.relative_tolerance;
+    petsc_check(
+        KSPSetTolerances(s.raw(), rtol, o.absolute_tolerance, PETSC_DEFAULT, o.max_iterations),
+        "KSPSetTolerances");
+  };
+  const LinearSolverOptions momentum_options = flow.momentum_solver,
+                            pressure_options = flow.pressure_solver;
+  auto momentum = [this, set_tolerance, momentum_options](const FaceMatrix& m, std::vector<Real>& x,
+                                                          bool final) {
+    set_tolerance(m_momentum_solver, momentum_options, final);
     return static_cast<int>(
         m_momentum_solver.solve_into_cells(m_momentum_matrix, m, m_local, x).iterations);
   };
-  auto pressure = [this](const FaceMatrix& m, std::vector<Real>& x) {
+  auto pressure = [this, set_tolerance, pressure_options](const FaceMatrix& m, std::vector<Real>& x,
+                                                          bool final) {
+    set_tolerance(m_pressure_solver, pressure_options, final);
     return static_cast<int>(
         m_pressure_solver.solve_into_cells(m_pressure_matrix, m, m_local, x).iterations);
   };
