@@ -426,7 +426,7 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
   }
   for (Index c = 0; c < n; ++c)
     imbalance += std::abs(net[c]);
-  report.continuity_error = sum_over_ranks(imbalance) / (sum_over_ranks(total) + 1e-300);
+  report.continuity_error = m_comm.sum(imbalance) / (m_comm.sum(total) + 1e-300);
 
   for (int i = 0; i < 3; ++i) {
     for (Index c = 0; c < n; ++c) {

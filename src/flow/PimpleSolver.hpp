@@ -98,7 +98,6 @@ class PimpleSolver {
   OuterIterationReport outer_iteration(Real dt, bool transient, bool last_outer);
   void correct_velocity(const std::array<std::vector<Real>, 3>& h_by_a,
                         const std::vector<Real>& r_a, const std::vector<Vec3>& grad_p);
-  Real sum_over_ranks(Real value) const { return m_comm.sum(value); }
 };
 
 }  // namespace oversea

@@ -2,14 +2,11 @@
 
 #include <chrono>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "flow/PimpleSolver.hpp"
-#include "linalg/DofNumbering.hpp"
-#include "linalg/PetscMatrix.hpp"
 #include "mesh/Partition.hpp"
 #include "sim/CylinderMetrics.hpp"
 #include "sim/GhiaComparison.hpp"
@@ -227,9 +224,8 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
     }
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
-    const GhiaComparison g =
-        compare_with_ghia(solver, local, case_directory / flow.verification->data_file,
-                          flow.verification->reynolds, comm);
+    const GhiaComparison g = compare_with_ghia(
+        solver, case_directory / flow.verification->data_file, flow.verification->reynolds, comm);
     j["ghia_max_abs_error_u"] = g.max_abs_error_u;
     j["ghia_max_abs_error_v"] = g.max_abs_error_v;
     log.info("Ghia et al. (1982) Re " + std::to_string(flow.verification->reynolds) +

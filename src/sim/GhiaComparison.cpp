@@ -11,9 +11,8 @@
 
 namespace oversea {
 
-GhiaComparison compare_with_ghia(const PimpleSolver& solver, const LocalMesh&,
-                                 const std::filesystem::path& data_file, int reynolds,
-                                 const Communicator& comm) {
+GhiaComparison compare_with_ghia(const PimpleSolver& solver, const std::filesystem::path& data_file,
+                                 int reynolds, const Communicator& comm) {
   std::ifstream in(data_file);
   if (!in)
     throw InputError("cannot read Ghia reference data '" + data_file.string() + "'");

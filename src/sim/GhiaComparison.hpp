@@ -20,8 +20,7 @@ struct GhiaComparison {
 /// Samples the solution at Ghia's stations (interior ones; the end points are
 /// boundary values) by linear reconstruction in the nearest cell, at the
 /// cavity's mid-depth, and compares. Collective.
-GhiaComparison compare_with_ghia(const PimpleSolver& solver, const LocalMesh& mesh,
-                                 const std::filesystem::path& data_file, int reynolds,
-                                 const Communicator& comm);
+GhiaComparison compare_with_ghia(const PimpleSolver& solver, const std::filesystem::path& data_file,
+                                 int reynolds, const Communicator& comm);
 
 }  // namespace oversea
