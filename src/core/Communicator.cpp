@@ -35,6 +35,15 @@ double Communicator::max(double value) const {
   return out;
 }
 
+std::string Communicator::broadcast(const std::string& text, int root) const {
+  long long n = static_cast<long long>(text.size());
+  MPI_Bcast(&n, 1, MPI_LONG_LONG, root, m_comm);
+  std::string out = rank() == root ? text : std::string(static_cast<std::size_t>(n), '\0');
+  if (n > 0)
+    MPI_Bcast(out.data(), static_cast<int>(n), MPI_CHAR, root, m_comm);
+  return out;
+}
+
 double Communicator::min(double value) const {
   double out = 0;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_MIN, m_comm);

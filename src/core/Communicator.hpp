@@ -27,6 +27,8 @@ class Communicator {
   double max(double value) const;
   /// Minimum over ranks.
   double min(double value) const;
+  /// `text` as held by rank `root`, on every rank.
+  std::string broadcast(const std::string& text, int root) const;
   /// Waits for every rank.
   void barrier() const;
 

@@ -25,6 +25,9 @@ struct PimpleOptions {
   Real velocity_relaxation = 1.0;  ///< implicit, on the momentum matrix
   Real pressure_relaxation = 1.0;  ///< explicit, on p after each outer iteration
   Real outer_tolerance = 1e-6;     ///< stop outer iterations when all residuals are below it
+  /// A speed above this stops the run as diverged [m/s]; 0 means no limit
+  /// (non-finite values always stop it).
+  Real velocity_limit = 0;
   /// Velocity components solved; a 2-D case (one cell thick between `empty`
   /// patches) leaves the out-of-plane one at zero, as OpenFOAM does.
   bool solve_component[3] = {true, true, true};

@@ -1,6 +1,7 @@
 #include "flow/PimpleSolver.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "core/Error.hpp"
 #include "mesh/HaloExchange.hpp"
@@ -428,19 +429,55 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     imbalance += std::abs(net[c]);
   report.continuity_error = m_comm.sum(imbalance) / (m_comm.sum(total) + 1e-300);
 
-  for (int i = 0; i < 3; ++i) {
-    for (Index c = 0; c < n; ++c) {
-      if (!std::isfinite(m_state.velocity[i].cells[c]) || !std::isfinite(p.cells[c])) {
-        const Vec3& x = g.cell_centre[c];
-        throw NumericalError("non-finite " +
-                             std::string(std::isfinite(p.cells[c]) ? "velocity" : "pressure") +
-                             " in cell " + std::to_string(m_mesh.topology.cell_global_ids[c]) +
-                             " at (" + std::to_string(x.x()) + ", " + std::to_string(x.y()) + ", " +
-                             std::to_string(x.z()) + ")");
-      }
+  check_divergence();
+  return report;
+}
+
+void PimpleSolver::check_divergence() const {
+  // Every rank must stop together, or the others wait for ever in the next
+  // collective: the worst cell is found on each rank, then agreed on.
+  const FvGeometry& g = m_geometry;
+  const Index n = g.n_owned_cells;
+  const ScalarField& p = m_state.pressure;
+  int worst_kind = 0;  // 2 non-finite, 1 speed above the limit
+  Index worst_cell = -1;
+  Real worst_speed = 0;
+  for (Index c = 0; c < n && worst_kind < 2; ++c) {
+    const Real ux = m_state.velocity[0].cells[c], uy = m_state.velocity[1].cells[c],
+               uz = m_state.velocity[2].cells[c];
+    const Real speed = std::sqrt(ux * ux + uy * uy + uz * uz);
+    if (!std::isfinite(speed) || !std::isfinite(p.cells[c])) {
+      worst_kind = 2;
+      worst_cell = c;
+    } else if (m_options.velocity_limit > 0 && speed > m_options.velocity_limit &&
+               speed > worst_speed) {
+      worst_kind = 1;
+      worst_cell = c;
+      worst_speed = speed;
     }
   }
-  return report;
+  const int global_kind = static_cast<int>(m_comm.max(static_cast<double>(worst_kind)));
+  if (global_kind == 0)
+    return;
+  // The lowest rank with the worst kind names the cell.
+  const int teller = static_cast<int>(
+      m_comm.min(worst_kind == global_kind ? static_cast<double>(m_comm.rank()) : 1e9));
+  std::string message;
+  if (m_comm.rank() == teller) {
+    const Vec3& x = g.cell_centre[worst_cell];
+    std::ostringstream out;
+    out.precision(4);
+    if (worst_kind == 2) {
+      out << "non-finite " << (std::isfinite(p.cells[worst_cell]) ? "velocity" : "pressure");
+    } else {
+      out << "velocity diverged: |u| = " << worst_speed << " m/s, above solver.velocity_limit "
+          << m_options.velocity_limit << " m/s,";
+    }
+    out << " in cell " << m_mesh.topology.cell_global_ids[worst_cell] << " at (" << x.x() << ", "
+        << x.y() << ", " << x.z() << ")";
+    message = out.str();
+  }
+  throw NumericalError(m_comm.broadcast(message, teller));
 }
 
 void PimpleSolver::correct_velocity(const std::array<std::vector<Real>, 3>& h_by_a,

@@ -92,6 +92,9 @@ class PimpleSolver {
   std::function<Vec3(const Vec3&)> m_body_force;
 
   void update_boundaries();
+  /// Throws NumericalError on every rank when a value is not finite or a
+  /// speed exceeds the limit, naming the field, the cell and where it is.
+  void check_divergence() const;
   void exchange(std::vector<Real>& cell_values) const;
   void exchange(std::vector<Vec3>& cell_vectors) const;
   std::vector<Vec3> pressure_gradient();

@@ -178,7 +178,11 @@ void LinearSolver::configure() {
   const LinearSolverOptions& o = m_options;
   const std::string where = m_context.empty() ? m_name : m_context;
   auto fail = [&](const std::string& key, const std::string& what) {
-    throw InputError(where + "." + key + ": " + what);
+    auto origin = o.origins.find(key);
+    if (origin == o.origins.end())
+      origin = o.origins.find("");
+    const std::string at = origin == o.origins.end() ? "" : origin->second + ": ";
+    throw InputError(at + where + "." + key + ": " + what);
   };
 
   const bool name_ok = !m_name.empty() && !std::isdigit(static_cast<unsigned char>(m_name[0])) &&
@@ -270,7 +274,10 @@ void LinearSolver::check_options_used() {
   }
   if (!unused.empty()) {
     const std::string where = m_context.empty() ? m_name : m_context;
-    throw InputError(where + ".extra_options: not used by PETSc (misspelt, or not an option of " +
+    const auto origin = m_options.origins.find("extra_options");
+    const std::string at = origin == m_options.origins.end() ? "" : origin->second + ": ";
+    throw InputError(at + where +
+                     ".extra_options: not used by PETSc (misspelt, or not an option of " +
                      m_options.ksp_type + "/" + m_options.pc_type + "): " + unused);
   }
 }

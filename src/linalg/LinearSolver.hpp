@@ -11,6 +11,7 @@
 
 #include <petscksp.h>
 
+#include <map>
 #include <optional>
 #include <span>
 #include <string>
@@ -50,6 +51,9 @@ struct LinearSolverOptions {
   /// Further PETSc options without the leading '-' or the solver's prefix,
   /// e.g. {"pc_hypre_boomeramg_strong_threshold", "0.5"}; value "" for flags.
   std::vector<std::pair<std::string, std::string>> extra_options;
+  /// Where each option was given ("file:line:col" by key name, "" for the
+  /// section itself), so that an option PETSc rejects is reported at its line.
+  std::map<std::string, std::string> origins;
 };
 
 /// Pressure (and any elliptic, possibly overset) system: GMRES + BoomerAMG.

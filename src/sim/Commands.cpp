@@ -8,6 +8,7 @@
 #include "core/AtomicFile.hpp"
 #include "core/CaseFile.hpp"
 #include "core/Error.hpp"
+#include "linalg/LinearSolver.hpp"
 #include "sim/BuildInfo.hpp"
 #include "sim/ComponentGrid.hpp"
 #include "sim/DemoCase.hpp"
@@ -141,6 +142,11 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     cells_total += g.topology.n_cells();
 
   if (mode == Mode::check) {
+    // PETSc judges the solver options; build the solvers once to ask it.
+    if (flow) {
+      const LinearSolver pressure(comm, "pressure", flow->pressure_solver, "solver.pressure");
+      const LinearSolver momentum(comm, "momentum", flow->momentum_solver, "solver.momentum");
+    }
     log.info("case " + case_label + " is valid: " + std::to_string(grids.size()) + " grid(s), " +
              std::to_string(cells_total) + " cells");
     return 0;

@@ -1,5 +1,8 @@
 #include "sim/FlowCase.hpp"
 
+#include <cmath>
+#include <numbers>
+
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -8,6 +11,9 @@ namespace {
 LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, LinearSolverOptions o) {
   if (!s)
     return o;
+  o.origins[""] = s->where();
+  for (const std::string& key : s->keys())
+    o.origins[key] = s->where(key);
   o.ksp_type = s->optional<std::string>("ksp_type", o.ksp_type);
   o.pc_type = s->optional<std::string>("pc_type", o.pc_type);
   o.hypre_type = s->optional<std::string>("hypre_type", o.hypre_type);
@@ -19,11 +25,29 @@ LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, Line
       "intermediate_relative_tolerance", o.intermediate_relative_tolerance, Range::between(0, 1));
   o.max_iterations = s->optional<int>("max_iterations", o.max_iterations, Range::at_least(1));
   o.reuse_preconditioner = s->optional<bool>("reuse_preconditioner", o.reuse_preconditioner);
+  // PETSc's own options, by name without '-' and the solver's prefix; PETSc
+  // checks them when the solver is built and after its first solve.
+  if (auto extra = s->optional_section("extra_options")) {
+    for (const std::string& key : extra->keys())
+      o.extra_options.emplace_back(key, extra->required<std::string>(key));
+    extra->finish();
+  }
   s->finish();
   return o;
 }
 
 }  // namespace
+
+Vec3 InitialVortex::velocity(const Vec3& x) const {
+  const Real dx = x.x() - centre.x(), dy = x.y() - centre.y();
+  const Real r2 = dx * dx + dy * dy;
+  if (r2 < 1e-300)
+    return Vec3::Zero();
+  // u_θ / r, so that (−dy, dx)·(u_θ/r) is the tangential velocity.
+  const Real u_over_r =
+      circulation / (2 * std::numbers::pi * r2) * (1 - std::exp(-r2 / (core_radius * core_radius)));
+  return Vec3(-dy * u_over_r, dx * u_over_r, 0.0);
+}
 
 bool has_flow(const CaseSection& root) {
   return root.has("flow");
@@ -37,6 +61,14 @@ FlowCase read_flow_case(const CaseSection& root) {
   c.fluid.kinematic_viscosity = flow.required<double>("kinematic_viscosity", Range::positive());
   c.initial_velocity = flow.optional<Vec3>("initial_velocity", Vec3::Zero());
   c.free_stream = flow.optional<Vec3>("free_stream", Vec3::Zero());
+  if (auto v = flow.optional_section("initial_vortex")) {
+    InitialVortex vortex;
+    vortex.centre = v->required<Vec3>("centre");
+    vortex.circulation = v->required<double>("circulation");
+    vortex.core_radius = v->required<double>("core_radius", Range::positive());
+    v->finish();
+    c.initial_vortex = vortex;
+  }
   flow.finish();
 
   const CaseSection time = root.section("time");
@@ -70,6 +102,7 @@ FlowCase read_flow_case(const CaseSection& root) {
         s->optional<double>("pressure_relaxation", default_p, Range::between(0.01, 1));
     p.outer_tolerance =
         s->optional<double>("outer_tolerance", p.outer_tolerance, Range::positive());
+    c.velocity_limit = s->optional<double>("velocity_limit", -1.0, Range::positive());
     p.convection = convection_scheme_from_name(
         s->choice("convection", {"upwind", "linear-upwind", "high-resolution"}, "linear-upwind"),
         s->where("convection"));

@@ -25,16 +25,32 @@ struct VerificationSpec {
   Real analysis_start = 0.0;
 };
 
+/// A Lamb–Oseen vortex about an axis parallel to z added to the initial
+/// velocity: u_θ = Γ/(2πr)·(1 − exp(−r²/r_c²)). It breaks the symmetry of a
+/// symmetric start so that periodic shedding sets in within a few periods
+/// rather than waiting for round-off to grow.
+struct InitialVortex {
+  Vec3 centre = Vec3::Zero();
+  Real circulation = 0;  ///< Γ [m²/s], positive anticlockwise about +z
+  Real core_radius = 1;  ///< r_c [m]
+
+  Vec3 velocity(const Vec3& x) const;
+};
+
 /// Everything `oversea run` needs beyond the grids.
 struct FlowCase {
   FluidProperties fluid;
   PimpleOptions pimple;
   Vec3 initial_velocity = Vec3::Zero();
   Vec3 free_stream = Vec3::Zero();
+  std::optional<InitialVortex> initial_vortex;
   int steps = 0;                 ///< time steps (transient) or SIMPLE iterations (steady)
   Real dt = 0;                   ///< [s]; unused when steady
   Real steady_tolerance = 1e-6;  ///< steady: stop when all residuals are below it
-  int vtk_interval = 0;          ///< write fields every N steps (0: only at the end)
+  /// solver.velocity_limit [m/s]; negative: 100 times the largest speed the
+  /// case sets (free stream, initial velocity, patch velocities).
+  Real velocity_limit = -1;
+  int vtk_interval = 0;  ///< write fields every N steps (0: only at the end)
   LinearSolverOptions pressure_solver, momentum_solver;
   std::optional<VerificationSpec> verification;
 };

@@ -1,5 +1,6 @@
 #include "sim/GridFlow.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "linalg/PetscSession.hpp"
@@ -66,6 +67,16 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
     boundaries.push_back(std::move(bc));
   }
   PimpleOptions options = flow.pimple;
+  options.velocity_limit = flow.velocity_limit;
+  if (options.velocity_limit < 0) {
+    // A speed a hundred times any the case sets is no flow, but a blow-up.
+    Real scale = std::max(flow.free_stream.norm(), flow.initial_velocity.norm());
+    for (const PatchSpec& spec : grid.patches) {
+      if (spec.velocity)
+        scale = std::max(scale, spec.velocity->norm());
+    }
+    options.velocity_limit = 100 * scale;
+  }
   detect_two_d(grid, m_local, comm, options, log);
   // Transient steps take every solve but the step's last to the intermediate
   // tolerance (OpenFOAM's relTol beside pFinal/UFinal); the outer iterations
@@ -94,7 +105,14 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
   };
   m_solver = std::make_unique<PimpleSolver>(comm, m_local, options, flow.fluid,
                                             std::move(boundaries), momentum, pressure);
-  m_solver->initialise(flow.initial_velocity, 0.0);
+  if (flow.initial_vortex) {
+    const InitialVortex vortex = *flow.initial_vortex;
+    const Vec3 u0 = flow.initial_velocity;
+    m_solver->initialise([u0, vortex](const Vec3& x) { return Vec3(u0 + vortex.velocity(x)); },
+                         [](const Vec3&) { return 0.0; });
+  } else {
+    m_solver->initialise(flow.initial_velocity, 0.0);
+  }
 }
 
 }  // namespace oversea

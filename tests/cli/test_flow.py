@@ -4,6 +4,7 @@ The bounds here are for the coarse grids CI can afford and were set from the
 issue's 129² targets (0.01 at Re = 100), not from our own results; the
 full-resolution runs are in test_flow_long.py (ctest label `long`).
 """
+import re
 import unittest
 
 from flow_cases import run_case
@@ -70,7 +71,11 @@ class CylinderTest(unittest.TestCase):
 
 
 class FailureTest(unittest.TestCase):
-    def test_diverging_run_exits_3_and_keeps_the_last_good_fields(self):
+    # SIMPLE without under-relaxation at Re = 1.6e4 on 16²: diverges within a few steps.
+    DIVERGING = ["grids.cavity.generator.cells=[16,16,1]", "solver.velocity_relaxation=1",
+                 "solver.pressure_relaxation=1", "flow.kinematic_viscosity=1e-6", "time.steps=200"]
+
+    def check_diverging_run(self, ranks):
         import json
         import pathlib
         import shutil
@@ -79,20 +84,69 @@ class FailureTest(unittest.TestCase):
         from test_cli import SOURCE, run
         out = pathlib.Path(tempfile.mkdtemp(prefix="oversea-diverge-"))
         try:
-            # SIMPLE without under-relaxation at Re = 1.6e4 on 16²: diverges within a few steps.
-            r = run("run", SOURCE / "cases/verification/cavity-re100.yaml", "--out", out,
-                    "--set", "grids.cavity.generator.cells=[16,16,1]", "--set", "solver.velocity_relaxation=1",
-                    "--set", "solver.pressure_relaxation=1", "--set", "flow.kinematic_viscosity=1e-6",
-                    "--set", "time.steps=200")
+            args = ["run", SOURCE / "cases/verification/cavity-re100.yaml", "--out", out]
+            for o in self.DIVERGING:
+                args += ["--set", o]
+            r = run(*args, mpi_ranks=ranks)
             self.assertEqual(r.returncode, 3, r.stderr)
-            self.assertIn("at step", r.stderr)
+            # The message names the step, the field and where it blew up.
+            self.assertRegex(r.stderr, r"velocity diverged: \|u\| = [0-9.e+]+ m/s, above solver.velocity_limit 100 m/s, "
+                                       r"in cell \d+ at \([-0-9., ]+\) at step \d+")
             summary = json.loads((out / "summary.json").read_text())
             self.assertEqual(summary["status"], "failed")
             self.assertEqual(summary["exit_status"], 3)
-            self.assertTrue((out / "vtk" / "cavity_last_good_flow.pvd").exists())
+            pvd = out / "vtk" / "cavity_last_good_flow.pvd"
+            self.assertTrue(pvd.exists())
+            self.assertIn("cavity_last_good", pvd.read_text())
             self.assertTrue((out / "history.csv").exists())
         finally:
             shutil.rmtree(out, ignore_errors=True)
+
+    def test_diverging_run_exits_3_and_keeps_the_last_good_fields(self):
+        self.check_diverging_run(None)
+
+    def test_diverging_run_on_two_ranks_stops_every_rank(self):
+        # A blow-up seen by one rank must stop both, with the cell named once.
+        self.check_diverging_run(2)
+
+    def run_with_solver_options(self, solver_yaml):
+        import pathlib
+        import shutil
+        import tempfile
+
+        from test_cli import SOURCE, run
+        tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-petsc-options-"))
+        try:
+            text = (SOURCE / "cases/verification/cavity-re100.yaml").read_text()
+            self.assertIn("\nsolver:\n", text)
+            case = tmp / "case.yaml"
+            case.write_text(text.replace("\nsolver:\n", "\nsolver:\n" + solver_yaml, 1))
+            shutil.copytree(SOURCE / "cases/verification/data", tmp / "data")
+            return run("run", case, "--out", tmp / "out", "--set", "grids.cavity.generator.cells=[8,8,1]",
+                       "--set", "time.steps=2"), run("check", case), case
+        finally:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+    def test_petsc_rejected_option_value_is_a_case_error_at_its_line(self):
+        ran, checked, case = self.run_with_solver_options(
+            "  pressure:\n    extra_options: {pc_hypre_boomeramg_strong_threshold: abc}\n")
+        for r in (ran, checked):
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertRegex(r.stderr, re.escape(str(case)) + r":\d+:\d+: solver.pressure.extra_options: PETSc rejects")
+            self.assertIn("abc", r.stderr)
+
+    def test_unknown_solver_type_is_reported_by_check_at_its_line(self):
+        ran, checked, case = self.run_with_solver_options("  momentum:\n    pc_type: ilux\n")
+        for r in (ran, checked):
+            self.assertEqual(r.returncode, 2, r.stderr)
+            self.assertRegex(r.stderr, re.escape(str(case)) + r":\d+:\d+: solver.momentum.pc_type: unknown preconditioner 'ilux'")
+
+    def test_misspelt_petsc_option_is_reported_after_the_first_solve(self):
+        ran, _, case = self.run_with_solver_options(
+            "  pressure:\n    extra_options: {pc_hypre_boomeramg_strong_treshold: 0.5}\n")
+        self.assertEqual(ran.returncode, 2, ran.stderr)
+        self.assertRegex(ran.stderr, re.escape(str(case)) + r":\d+:\d+: solver.pressure.extra_options: not used by PETSc")
+        self.assertIn("strong_treshold", ran.stderr)
 
 
 if __name__ == "__main__":
