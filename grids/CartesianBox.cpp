@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 #include <stdexcept>
 #include <vector>
@@ -90,11 +91,38 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
   const Index nz = static_cast<Index>(zs.size()) - 1;
   auto node = [&](Index i, Index j, Index k) { return i + (nx + 1) * (j + (ny + 1) * k); };
 
+  const Real a = options.distortion;
+  if (!(std::abs(a) < 1.0 / (2 * std::numbers::pi))) {
+    std::ostringstream m;
+    m << where << "distortion " << a << " must be below 1/(2 pi) = 0.159 in magnitude "
+      << "(larger folds cells)";
+    throw InputError(m.str());
+  }
+  const Real lx = options.x_max - options.x_min, ly = options.y_max - options.y_min,
+             lz = options.z_max - options.z_min;
+  auto place = [&](Real x, Real y, Real z) {
+    if (a == 0.0)
+      return Vec3(x, y, z);
+    const Real pi = std::numbers::pi;
+    const Real sx = (x - options.x_min) / lx, sy = (y - options.y_min) / ly,
+               sz = (z - options.z_min) / lz;
+    const Real dx = a * lx * std::sin(pi * sx) * std::sin(2 * pi * sy);
+    const Real dy = a * ly * std::sin(pi * sy) * std::sin(2 * pi * sx);
+    const Real dz = options.two_d ? 0.0 : a * lz * std::sin(pi * sz) * std::sin(2 * pi * sx);
+    return Vec3(x + dx, y + dy, z + dz);
+  };
+  if (a != 0.0) {
+    std::ostringstream note;
+    note << "distortion " << a << ": interior points displaced by up to " << std::abs(a)
+         << " of the box size (sinusoidal)";
+    grid.notes.push_back(note.str());
+  }
+
   MeshBuilder builder;
   for (Index k = 0; k <= nz; ++k) {
     for (Index j = 0; j <= ny; ++j) {
       for (Index i = 0; i <= nx; ++i)
-        builder.add_point(Vec3(xs[i], ys[j], zs[k]));
+        builder.add_point(place(xs[i], ys[j], zs[k]));
     }
   }
   // VTK hexahedron: bottom quad counter-clockwise seen from +z, then the top.

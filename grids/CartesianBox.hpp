@@ -37,6 +37,14 @@ struct CartesianBoxOptions {
   /// One cell layer in z, with the z faces named `back` (z_min) and `front`
   /// (z_max) instead of z_min and z_max.
   bool two_d = false;
+  /// Smooth distortion of the interior points, for verification on skewed,
+  /// non-orthogonal hexahedra: with unit coordinates s = (x − x_min)/L_x, …,
+  /// δx = a·L_x·sin(πs_x)·sin(2πs_y), δy = a·L_y·sin(πs_y)·sin(2πs_x) and
+  /// (3-D) δz = a·L_z·sin(πs_z)·sin(2πs_x). The box faces stay plane, and
+  /// the mapping is the same at every resolution, so a grid sequence refines
+  /// one curvilinear grid. 0 leaves the box Cartesian; |a| < 1/(2π) keeps
+  /// every cell valid [-].
+  Real distortion = 0.0;
 };
 
 /// Builds the box: nx·ny·nz hexahedra, patches x_min, x_max, y_min, y_max,

@@ -46,6 +46,7 @@ GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name) {
   o.x_max = hi.x(), o.y_max = hi.y(), o.z_max = hi.z();
   o.nx = cells[0], o.ny = cells[1], o.nz = cells[2];
   o.two_d = s.optional<bool>("two_d", false);
+  o.distortion = s.optional<double>("distortion", 0.0);
   if (auto st = s.optional_section("stretching")) {
     if (auto x = st->optional_section("x"))
       o.x_spacing = read_stretching(*x);

@@ -1,5 +1,6 @@
 #include "flow/PimpleSolver.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -498,15 +499,24 @@ void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_forc
   const FvGeometry& g = m_geometry;
   const Patch& patch = g.patches[p];
   Vec3 fp = Vec3::Zero(), fv = Vec3::Zero();
+  // The wall-normal velocity difference is taken at the foot of the normal
+  // through the face centre, not at the (possibly offset) cell centre: on a
+  // sheared wall cell the offset would add the tangential change of u.
+  std::array<std::vector<Vec3>, 3> grad;
+  for (int i = 0; i < 3; ++i)
+    grad[i] = gradient(g, m_state.velocity[i], m_options.gradient, m_ls);
   for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
     const Index o = g.owner[f];
     const Index b = g.boundary_index(f);
     // S_f points out of the fluid, into the body: the pressure pushes along it.
     fp += m_state.pressure.boundary[b] * g.area[f];
     const Vec3 n = g.area[f] / g.area_magnitude[f];
+    const Vec3 offset = g.delta[f] - g.delta[f].dot(n) * n;
     Vec3 du;
-    for (int i = 0; i < 3; ++i)
-      du[i] = m_state.velocity[i].cells[o] - m_state.velocity[i].boundary[b];
+    for (int i = 0; i < 3; ++i) {
+      du[i] =
+          m_state.velocity[i].cells[o] + grad[i][o].dot(offset) - m_state.velocity[i].boundary[b];
+    }
     du -= du.dot(n) * n;
     const Real dn = std::abs(g.delta[f].dot(n));
     fv += m_fluid.kinematic_viscosity * du / dn * g.area_magnitude[f];

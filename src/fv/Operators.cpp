@@ -52,15 +52,21 @@ void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const Sc
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
       const Index o = g.owner[f];
       const Real v = bc.value[f - patch.first_face];
+      // The face-centre-to-centroid line of a sheared boundary cell is not
+      // normal to the face: the orthogonal part alone would miss the
+      // tangential change of φ along it, an O(1) error in the wall gradient.
+      const Real corr = correct && bc.kind != BcKind::fixed_gradient
+                            ? gamma[f] * g.non_orthogonal[f].dot(grad[o])
+                            : 0.0;
       if (bc.kind == BcKind::fixed_value) {
         const Real c = gamma[f] * g.diffusion_coefficient[f];
         m.diagonal[o] += c;
-        m.source[o] += c * v;
+        m.source[o] += c * v + corr;
       } else if (bc.kind == BcKind::linear) {
         // Γ D (φ_f − φ_P) with φ_f = a φ_P + b.
         const Real c = gamma[f] * g.diffusion_coefficient[f];
         m.diagonal[o] += c * (1.0 - bc.internal[f - patch.first_face]);
-        m.source[o] += c * v;
+        m.source[o] += c * v + corr;
       } else {
         m.source[o] += gamma[f] * g.area_magnitude[f] * v;
       }

@@ -3,6 +3,7 @@
 // conservation of convection, and the time terms.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "fv/Operators.hpp"
@@ -107,6 +108,39 @@ TEST(Operators, DiffusionOfQuadraticIsExactOnUniformGrid) {
       continue;
     EXPECT_NEAR(-r[c] / g.volume[c], -6.0, 1e-9) << c;
   }
+}
+
+TEST(Operators, CorrectedDiffusionOfLinearFieldIsZeroOnShearedGridsIncludingWalls) {
+  // A linear field has no Laplacian. On a sheared box the boundary cells'
+  // centroid-to-face line is not normal to the wall, so without the boundary
+  // non-orthogonal correction their rows carry an O(1) gradient error.
+  // (An affine shear would not show it: its errors cancel between faces.)
+  auto bend = [](const Vec3& x, int, int, int) {
+    const Real pi = 3.141592653589793;
+    return Vec3(x.x() + 0.1 * std::sin(pi * x.x()) * std::sin(2 * pi * x.y()),
+                x.y() + 0.1 * std::sin(pi * x.y()) * std::sin(2 * pi * x.x()), x.z());
+  };
+  const MeshTopology t = test::hex_box(test::linspace(0, 1, 6), test::linspace(0, 1, 5),
+                                       test::linspace(0, 1, 4), bend);
+  const LocalMesh mesh =
+      extract_local_mesh(t, compute_geometry(t), std::vector<int>(t.n_cells(), 0), 0);
+  const FvGeometry g = make_fv_geometry(mesh);
+  const Vec3 slope(0.7, -1.3, 2.1);
+  auto f = [&](const Vec3& x) { return 3.0 + slope.dot(x); };
+  const ScalarField phi = field_of(g, f, BcKind::fixed_value);
+  const auto grad = gradient(g, phi, GradientScheme::least_squares, make_least_squares_weights(g));
+  FaceMatrix corrected(g.n_owned_cells, g.n_internal_faces);
+  add_diffusion(g, std::vector<Real>(g.n_faces, 1.0), phi, grad, corrected);
+  FaceMatrix uncorrected(g.n_owned_cells, g.n_internal_faces);
+  add_diffusion(g, std::vector<Real>(g.n_faces, 1.0), phi, {}, uncorrected);
+  const auto r = residual(g, corrected, phi.cells);
+  const auto r0 = residual(g, uncorrected, phi.cells);
+  Real worst_uncorrected = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    EXPECT_NEAR(r[c] / g.volume[c], 0.0, 1e-9) << c;
+    worst_uncorrected = std::max(worst_uncorrected, std::abs(r0[c] / g.volume[c]));
+  }
+  EXPECT_GT(worst_uncorrected, 0.1);  // the correction is what makes it exact
 }
 
 TEST(Operators, ConvectionOfConstantWithDivergenceFreeFluxIsZero) {

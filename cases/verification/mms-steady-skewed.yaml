@@ -1,0 +1,36 @@
+# As mms-steady.yaml on skewed, non-orthogonal hexahedra: the unit square's
+# interior points are displaced sinusoidally (cartesian-box `distortion`),
+# up to 0.1 of the box size, the same mapping at every resolution, so cell
+# angles reach about 30 degrees from orthogonal on every grid of the sequence.
+# Observed order of accuracy of the steady solver by a manufactured solution
+# (src/sim/ManufacturedSolution.hpp): u = sin(pi x) cos(pi y),
+# v = -cos(pi x) sin(pi y), p = sin(pi x) sin(pi y), 2-D, exact velocity on
+# the walls, forcing from the momentum equations, nu = 0.05 (Re ~ 20).
+# Three grids, 32^2 to 128^2, each solved to residuals < 1e-10.
+# Fast version: --set grids.box.generator.cells=[8,8,1]
+# summary.json: flow.observed_order_u_l2, flow.observed_order_p_l2 (and _linf)
+name: mms-steady-skewed
+description: manufactured solution, steady Navier-Stokes, skewed grids
+grids:
+  - name: box
+    generator:
+      type: cartesian-box
+      min: [0.0, 0.0, -0.005]
+      max: [1.0, 1.0, 0.005]
+      cells: [32, 32, 1]
+      two_d: true
+      distortion: 0.1
+flow:
+  kinematic_viscosity: 0.05
+time:
+  mode: steady
+  steps: 5000
+  tolerance: 1.0e-10
+solver:
+  convection: linear-upwind
+  non_orthogonal_correctors: 1
+  velocity_relaxation: 0.9
+  pressure_relaxation: 0.3
+verification:
+  type: manufactured-solution
+  levels: 3
