@@ -9,8 +9,9 @@ std::string usage_text() {
   return R"(oversea: overset-grid multi-body URANS for ship-submarine interaction
 
 usage:
-  oversea run CASE.yaml [--out DIR] [--set key.path=value ...]
-                          run a case (this version builds and writes its grids)
+  oversea run CASE.yaml [--out DIR] [--restart DIR] [--set key.path=value ...]
+                          run a case; --restart continues the run whose output
+                          directory DIR holds a checkpoint/ (same ranks)
   oversea mesh CASE.yaml [--out DIR] [--set key.path=value ...]
                           build and check the grids, write them for ParaView
   oversea check CASE.yaml [--set key.path=value ...]
@@ -68,8 +69,9 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
     } else if (a.rfind("--set=", 0) == 0) {
       cl.arguments.overrides.push_back(a.substr(6));
     } else if (a == "--restart") {
-      throw InputError(
-          "--restart is not available in this version: there is no solver state to restart from");
+      if (cl.command != "run")
+        throw InputError("--restart is an option of 'run' only" + hint);
+      cl.arguments.restart = value("--restart");
     } else if (a.rfind("-", 0) == 0) {
       throw InputError("unknown option '" + a + "' for '" + cl.command + "'" + hint);
     } else if (cl.command == "demo") {

@@ -118,6 +118,74 @@ void PimpleSolver::initialise(const std::function<Vec3(const Vec3&)>& velocity,
   m_state.time = 0;
 }
 
+namespace {
+
+void write_field(BinaryWriter& out, const ScalarField& phi) {
+  out.vector(phi.cells);
+  out.vector(phi.boundary);
+  for (const PatchBc& bc : phi.bcs)
+    out.vector(bc.value);
+}
+
+void read_field(BinaryReader& in, ScalarField& phi, const std::string& name) {
+  in.vector_into(phi.cells, name + " (cells)");
+  in.vector_into(phi.boundary, name + " (boundary faces)");
+  for (std::size_t p = 0; p < phi.bcs.size(); ++p)
+    in.vector_into(phi.bcs[p].value, name + " (patch " + std::to_string(p) + ")");
+}
+
+}  // namespace
+
+void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
+  out.tag("pimple-state-v1");
+  out.value(static_cast<std::int64_t>(m_mesh.topology.n_cells()));
+  out.value(static_cast<std::int64_t>(m_mesh.topology.n_faces()));
+  out.value(static_cast<std::int64_t>(m_steps_taken));
+  out.value(m_time);
+  out.value(m_state.time);
+  for (int i = 0; i < 3; ++i)
+    write_field(out, m_state.velocity[i]);
+  write_field(out, m_state.pressure);
+  out.vector(m_state.flux);
+  for (int i = 0; i < 3; ++i) {
+    out.vector(m_old[i]);
+    out.vector(m_old_old[i]);
+  }
+  out.vector(m_old_flux);
+  out.vector(m_old_old_flux);
+}
+
+void PimpleSolver::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("pimple-state-v1");
+  const auto cells = in.value<std::int64_t>();
+  const auto faces = in.value<std::int64_t>();
+  if (cells != m_mesh.topology.n_cells() || faces != m_mesh.topology.n_faces()) {
+    throw InputError("checkpoint of a grid part with " + std::to_string(cells) + " cells and " +
+                     std::to_string(faces) + " faces; this rank has " +
+                     std::to_string(m_mesh.topology.n_cells()) + " and " +
+                     std::to_string(m_mesh.topology.n_faces()) +
+                     " (another grid, resolution or partition)");
+  }
+  m_steps_taken = static_cast<int>(in.value<std::int64_t>());
+  m_time = in.value<Real>();
+  m_state.time = in.value<Real>();
+  static const char* names[3] = {"velocity x", "velocity y", "velocity z"};
+  for (int i = 0; i < 3; ++i)
+    read_field(in, m_state.velocity[i], names[i]);
+  read_field(in, m_state.pressure, "pressure");
+  in.vector_into(m_state.flux, "face flux");
+  for (int i = 0; i < 3; ++i) {
+    m_old[i].resize(m_state.velocity[i].cells.size());
+    m_old_old[i].resize(m_state.velocity[i].cells.size());
+    in.vector_into(m_old[i], std::string(names[i]) + " (previous step)");
+    in.vector_into(m_old_old[i], std::string(names[i]) + " (step before)");
+  }
+  m_old_flux.resize(m_state.flux.size());
+  m_old_old_flux.resize(m_state.flux.size());
+  in.vector_into(m_old_flux, "face flux (previous step)");
+  in.vector_into(m_old_old_flux, "face flux (step before)");
+}
+
 Vec3 PimpleSolver::velocity(Index c) const {
   return {m_state.velocity[0].cells[c], m_state.velocity[1].cells[c], m_state.velocity[2].cells[c]};
 }

@@ -14,6 +14,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/BinaryStream.hpp"
 #include "core/Communicator.hpp"
 #include "flow/FlowBoundary.hpp"
 #include "flow/PimpleOptions.hpp"
@@ -62,6 +63,13 @@ class PimpleSolver {
   /// Advances one time step of size dt (transient) and returns the last outer
   /// iteration's report; steady mode ignores dt and does one SIMPLE iteration.
   OuterIterationReport step(Real dt);
+
+  /// Writes everything the next step depends on (fields with boundary
+  /// values, fluxes, the two previous time levels, step count, time), so that
+  /// read_checkpoint() on the same grid and partition continues bit for bit.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote; throws InputError on a mismatch.
+  void read_checkpoint(BinaryReader& in);
 
   const FlowState& state() const { return m_state; }
   const FvGeometry& geometry() const { return m_geometry; }

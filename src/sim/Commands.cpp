@@ -43,7 +43,8 @@ struct CaseHeader {
   std::string name;
   std::string description;
   bool write_vtk = true;
-  int vtk_interval = 0;  ///< flow fields every N steps (0: at the end only)
+  int vtk_interval = 0;         ///< flow fields every N steps (0: at the end only)
+  int checkpoint_interval = 0;  ///< checkpoints every N steps (0: at the end only)
 };
 
 CaseHeader read_header(const CaseSection& root, const std::string& fallback_name) {
@@ -53,6 +54,7 @@ CaseHeader read_header(const CaseSection& root, const std::string& fallback_name
   if (auto output = root.optional_section("output")) {
     h.write_vtk = output->optional<bool>("vtk", true);
     h.vtk_interval = output->optional<int>("interval", 0, Range::non_negative());
+    h.checkpoint_interval = output->optional<int>("checkpoint_interval", 0, Range::non_negative());
     output->finish();
   }
   return h;
@@ -176,6 +178,14 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log);
     summary["cells_total"] = static_cast<long long>(cells_total);
     summary["grids"] = grid_json;
+    if (args.restart && flow && flow->verification &&
+        (flow->verification->type == "manufactured-solution" ||
+         flow->verification->type == "taylor-green")) {
+      throw InputError("--restart: a " + flow->verification->type +
+                       " study solves a sequence of grids afresh and has no checkpoint");
+    }
+    if (args.restart && !flow)
+      throw InputError("--restart: the case has no flow section, so there is nothing to restart");
     if (mode != Mode::mesh && flow && flow->verification &&
         flow->verification->type == "manufactured-solution") {
       summary["flow"] = run_manufactured_solution(
@@ -191,8 +201,15 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     } else if (mode != Mode::mesh && flow) {
       const std::filesystem::path case_dir =
           mode == Mode::demo ? std::filesystem::path(".") : args.case_file.parent_path();
-      summary["flow"] =
-          run_flow(grids, *flow, case_dir, out, header.write_vtk, header.vtk_interval, comm, log);
+      FlowRunOptions options;
+      options.case_directory = case_dir;
+      options.write_vtk = header.write_vtk;
+      options.vtk_interval = header.vtk_interval;
+      options.checkpoint_interval = header.checkpoint_interval;
+      options.restart_from = args.restart;
+      summary["flow"] = run_flow(grids, *flow, options, out, comm, log);
+      if (args.restart)
+        summary["restarted_from"] = args.restart->string();
       summary["solver"] = flow->pimple.steady ? "SIMPLE" : "PIMPLE";
     } else if (mode != Mode::mesh) {
       summary["solver"] =

@@ -15,15 +15,16 @@ namespace oversea {
 
 /// Arguments shared by run, mesh, check and demo.
 struct CommandArguments {
-  std::filesystem::path case_file;           ///< empty for demo
-  std::optional<std::filesystem::path> out;  ///< --out DIR
-  std::vector<std::string> overrides;        ///< --set key.path=value
+  std::filesystem::path case_file;               ///< empty for demo
+  std::optional<std::filesystem::path> out;      ///< --out DIR
+  std::vector<std::string> overrides;            ///< --set key.path=value
+  std::optional<std::filesystem::path> restart;  ///< --restart DIR (run only)
 };
 
 /// `oversea mesh CASE`: build, check, assemble (later) and write the grids.
 int mesh_command(const CommandArguments& args, const Communicator& comm, Log& log);
-/// `oversea run CASE`: in this version the grids are built and written; the
-/// summary says that no flow was solved.
+/// `oversea run CASE`: builds the grids and solves the case's flow (or only
+/// writes the grids when it has none); --restart continues from a checkpoint.
 int run_command(const CommandArguments& args, const Communicator& comm, Log& log);
 /// `oversea check CASE`: validate the case (grids are generated, nothing is written).
 int check_command(const CommandArguments& args, const Communicator& comm, Log& log);

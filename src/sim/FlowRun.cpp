@@ -9,6 +9,7 @@
 #include "flow/PimpleSolver.hpp"
 #include "mesh/Partition.hpp"
 #include "sim/CylinderMetrics.hpp"
+#include "sim/FlowCheckpoint.hpp"
 #include "sim/GhiaComparison.hpp"
 #include "sim/GridFlow.hpp"
 #include "sim/VtkWriter.hpp"
@@ -62,8 +63,10 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
 }  // namespace
 
 Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
-              const std::filesystem::path& case_directory, const OutputDirectory& out,
-              bool write_vtk, int vtk_interval, const Communicator& comm, Log& log) {
+              const FlowRunOptions& options, const OutputDirectory& out, const Communicator& comm,
+              Log& log) {
+  const bool write_vtk = options.write_vtk;
+  const int vtk_interval = options.vtk_interval;
   if (grids.size() != 1) {
     throw InputError("this version solves the flow on one grid; the case has " +
                      std::to_string(grids.size()) +
@@ -79,17 +82,18 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
     if (grid.patches[p].type == "wall")
       wall_patches.push_back(static_cast<Index>(p));
   }
-  std::ostringstream history;
-  history << "step,time,residual_ux,residual_uy,residual_uz,residual_p,continuity_error,iterations_"
-             "u,iterations_p";
+  std::ostringstream history_header;
+  history_header
+      << "step,time,residual_ux,residual_uy,residual_uz,residual_p,continuity_error,iterations_"
+         "u,iterations_p";
   for (Index p : wall_patches) {
     const std::string& n = grid.topology.patches[p].name;
     for (const char* part : {"pressure", "viscous"}) {
       for (const char* axis : {"x", "y", "z"})
-        history << ",force_" << part << "_" << axis << "_" << n;
+        history_header << ",force_" << part << "_" << axis << "_" << n;
     }
   }
-  history << "\n";
+  history_header << "\n";
 
   log.info("flow: " + std::string(flow.pimple.steady ? "steady SIMPLE" : "transient PIMPLE") +
            ", " + std::to_string(comm.sum(std::int64_t{local.topology.n_owned_cells})) +
@@ -100,13 +104,51 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
   int step = 0;
   int outer_total = 0;
   long long pressure_iterations = 0;
+  std::ostringstream history;
+  std::vector<Real> history_t, history_cd, history_cl;
+  int first_step = 1;
+  if (options.restart_from) {
+    const FlowRunProgress p = read_flow_checkpoint(*options.restart_from, solver, comm);
+    if (p.step >= flow.steps) {
+      throw InputError("the checkpoint in " + options.restart_from->string() + " is at step " +
+                       std::to_string(p.step) + " and the case ends at step " +
+                       std::to_string(flow.steps) + ": raise time.steps to go on");
+    }
+    first_step = p.step + 1;
+    time = p.time;
+    outer_total = p.outer_total;
+    pressure_iterations = p.pressure_iterations;
+    history << p.history_rows;
+    history_t = p.sample_time;
+    history_cd = p.sample_cd;
+    history_cl = p.sample_cl;
+    log.info("restart from " + options.restart_from->string() + ": step " + std::to_string(p.step) +
+             ", t " + fixed(time));
+  }
+  auto progress_now = [&](int completed) {
+    FlowRunProgress p;
+    p.step = completed;
+    p.time = time;
+    p.outer_total = outer_total;
+    p.pressure_iterations = pressure_iterations;
+    p.history_rows = history.str();
+    p.sample_time = history_t;
+    p.sample_cd = history_cd;
+    p.sample_cl = history_cl;
+    return p;
+  };
+  auto checkpoint = [&](int completed) {
+    write_flow_checkpoint(out.checkpoint(), solver, progress_now(completed), comm);
+    // A restart builds its preconditioners afresh; so does the run that goes
+    // on from here, or the two would part at solver tolerance.
+    flow_solver.rebuild_preconditioners();
+  };
   OuterIterationReport last;
   bool converged = false;
   // A cylinder case records its force coefficients every step.
   const bool cylinder = flow.verification && flow.verification->type == "cylinder";
   CylinderReference cylinder_ref;
   Index cylinder_patch = -1;
-  std::vector<Real> history_t, history_cd, history_cl;
   if (cylinder) {
     cylinder_ref = {flow.verification->diameter, flow.verification->speed, flow.verification->span,
                     flow.fluid.density};
@@ -119,7 +161,7 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
   FlowState last_good = solver.state();
   double last_good_time = 0;
   try {
-    for (step = 1; step <= flow.steps; ++step) {
+    for (step = first_step; step <= flow.steps; ++step) {
       last_good = solver.state();
       last_good_time = time;
       last = solver.step(flow.dt);
@@ -159,7 +201,10 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
         write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time, step);
       }
       if (comm.rank() == 0 && (step % 20 == 0))
-        write_file_atomically(out.root() / "history.csv", history.str());
+        write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
+      if (options.checkpoint_interval > 0 && step % options.checkpoint_interval == 0 &&
+          step < flow.steps)
+        checkpoint(step);
       if (flow.pimple.steady && worst < flow.steady_tolerance) {
         converged = true;
         log.info("converged: every residual below " + fixed(flow.steady_tolerance, 3) + " after " +
@@ -170,7 +215,7 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
   } catch (const NumericalError& e) {
     // Keep the state before the failing step, where ParaView can find it.
     if (comm.rank() == 0)
-      write_file_atomically(out.root() / "history.csv", history.str());
+      write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
     PvdCollection last_series;
     write_fields(out.vtk(), grid.name + "_last_good", grid, local, last_good, comm, last_series,
                  last_good_time, step - 1);
@@ -181,7 +226,8 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
   const double wall =
       comm.max(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   if (comm.rank() == 0)
-    write_file_atomically(out.root() / "history.csv", history.str());
+    write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
+  checkpoint(std::min(step, flow.steps));
   if (write_vtk)
     write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time,
                  std::min(step, flow.steps));
@@ -224,8 +270,9 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
     }
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
-    const GhiaComparison g = compare_with_ghia(
-        solver, case_directory / flow.verification->data_file, flow.verification->reynolds, comm);
+    const GhiaComparison g =
+        compare_with_ghia(solver, options.case_directory / flow.verification->data_file,
+                          flow.verification->reynolds, comm);
     j["ghia_max_abs_error_u"] = g.max_abs_error_u;
     j["ghia_max_abs_error_v"] = g.max_abs_error_v;
     log.info("Ghia et al. (1982) Re " + std::to_string(flow.verification->reynolds) +

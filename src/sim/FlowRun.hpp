@@ -4,6 +4,7 @@
 // VTK fields and the case's figures of merit.
 
 #include <filesystem>
+#include <optional>
 #include <vector>
 
 #include "core/Communicator.hpp"
@@ -15,11 +16,21 @@
 
 namespace oversea {
 
+/// How `oversea run` drives the time loop beyond the case's flow sections.
+struct FlowRunOptions {
+  std::filesystem::path case_directory;  ///< relative data files are found here
+  bool write_vtk = true;
+  int vtk_interval = 0;         ///< fields every N steps (0: at the end only)
+  int checkpoint_interval = 0;  ///< checkpoint every N steps (0: at the end only)
+  /// Output directory of an earlier run of the case to continue from.
+  std::optional<std::filesystem::path> restart_from;
+};
+
 /// Solves the flow of `flow` on `grids` and returns the summary's flow part.
 /// Throws NumericalError (after writing the last good fields to vtk/) when the
 /// solution blows up, InputError for a case it cannot run. Collective.
 Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
-              const std::filesystem::path& case_directory, const OutputDirectory& out,
-              bool write_vtk, int vtk_interval, const Communicator& comm, Log& log);
+              const FlowRunOptions& options, const OutputDirectory& out, const Communicator& comm,
+              Log& log);
 
 }  // namespace oversea

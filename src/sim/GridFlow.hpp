@@ -36,6 +36,11 @@ class GridFlow {
   PimpleSolver& solver() { return *m_solver; }
   const PimpleSolver& solver() const { return *m_solver; }
   const LocalMesh& local() const { return m_local; }
+  /// Makes the next solve of each system build its preconditioner afresh.
+  void rebuild_preconditioners() {
+    m_momentum_solver.rebuild_preconditioner();
+    m_pressure_solver.rebuild_preconditioner();
+  }
 
  private:
   LocalMesh m_local;

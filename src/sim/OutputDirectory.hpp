@@ -22,6 +22,7 @@ class OutputDirectory {
   std::filesystem::path summary() const { return m_root / "summary.json"; }
   std::filesystem::path log() const { return m_root / "log.txt"; }
   std::filesystem::path effective_case() const { return m_root / "case.yaml"; }
+  std::filesystem::path checkpoint() const { return m_root / "checkpoint"; }
 
   /// Writes summary.json atomically.
   void write_summary(const Json& summary) const;

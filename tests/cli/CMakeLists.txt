@@ -23,6 +23,11 @@ foreach(case_file ${case_files})
   set_tests_properties("case:${case_name}" PROPERTIES LABELS "cases" TIMEOUT 600)
 endforeach()
 
+# Checkpoint and restart, bit for bit on 1 and 2 ranks.
+add_test(NAME restart COMMAND ${OVERSEA_PYTHON} -m unittest -v test_restart
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(restart PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)
+
 # The flow solver against published data, at a resolution CI can afford, and
 # 1 vs 2 ranks. The full-resolution cases carry the label `long`.
 add_test(NAME flow-verification COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow

@@ -70,6 +70,21 @@ class CylinderTest(unittest.TestCase):
         self.assertLess(abs(flow["cl"]), 1e-6)
 
 
+    def test_re100_sheds_periodically_at_ci_resolution(self):
+        # A 48 x 60 O-grid (2880 cells) and dt = 0.05: coarse enough for CI,
+        # so this checks that shedding starts from the seeded vortex, becomes
+        # periodic and is measured; it gives St 0.152 and Cd 1.28, a few per
+        # cent under the references. The accuracy check is the full case in
+        # test_flow_long.py.
+        flow = run_case("verification/cylinder-re100.yaml", "grids.cylinder.generator.n_around=48",
+                        "grids.cylinder.generator.growth_ratio=1.12", "time.dt=0.05", "time.steps=3000",
+                        "verification.analysis_start=90")["flow"]
+        self.assertGreaterEqual(flow["shedding_periods"], 6)
+        self.assertGreater(flow["cl_amplitude"], 0.2)
+        self.assertTrue(0.14 <= flow["strouhal"] <= 0.18, flow["strouhal"])
+        self.assertTrue(1.2 <= flow["cd_mean"] <= 1.45, flow["cd_mean"])
+
+
 class FailureTest(unittest.TestCase):
     # SIMPLE without under-relaxation at Re = 1.6e4 on 16²: diverges within a few steps.
     DIVERGING = ["grids.cavity.generator.cells=[16,16,1]", "solver.velocity_relaxation=1",

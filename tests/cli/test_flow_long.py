@@ -8,7 +8,8 @@ from flow_cases import run_case
 
 class ManufacturedSolutionFullTest(unittest.TestCase):
     def test_orders_on_32_64_128(self):
-        for case in ("verification/mms-steady.yaml", "verification/mms-steady-stretched.yaml"):
+        for case in ("verification/mms-steady.yaml", "verification/mms-steady-stretched.yaml",
+                     "verification/mms-steady-skewed.yaml"):
             flow = run_case(case)["flow"]
             for key in ("observed_order_u_l2", "observed_order_u_linf", "observed_order_p_l2",
                         "observed_order_p_linf"):
@@ -26,6 +27,16 @@ class CylinderFullTest(unittest.TestCase):
         flow = run_case("verification/cylinder-re40.yaml")["flow"]
         self.assertTrue(1.50 <= flow["cd"] <= 1.58, flow["cd"])
         self.assertTrue(2.10 <= flow["recirculation_length"] <= 2.35, flow["recirculation_length"])
+
+
+    def test_re100_shedding(self):
+        # References (shared/reference/cylinder_unbounded.json): mean Cd 1.31-1.35,
+        # Cl amplitude 0.32-0.34, St 0.163-0.166.
+        flow = run_case("verification/cylinder-re100.yaml")["flow"]
+        self.assertGreaterEqual(flow["shedding_periods"], 10)
+        self.assertTrue(1.31 <= flow["cd_mean"] <= 1.35, flow["cd_mean"])
+        self.assertTrue(0.32 <= flow["cl_amplitude"] <= 0.34, flow["cl_amplitude"])
+        self.assertTrue(0.163 <= flow["strouhal"] <= 0.166, flow["strouhal"])
 
 
 class CavityFullTest(unittest.TestCase):
