@@ -138,6 +138,8 @@ LinearSolverOptions pressure_defaults() {
   o.reuse_preconditioner = true;
   o.extra_options = {{"pc_hypre_boomeramg_coarsen_type", "HMIS"},
                      {"pc_hypre_boomeramg_interp_type", "ext+i"},
+                     {"pc_hypre_boomeramg_P_max", "4"},
+                     {"pc_hypre_boomeramg_agg_nl", "1"},
                      {"pc_hypre_boomeramg_strong_threshold", "0.5"}};
   return o;
 }

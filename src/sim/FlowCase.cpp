@@ -15,7 +15,13 @@ LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, Line
   for (const std::string& key : s->keys())
     o.origins[key] = s->where(key);
   o.ksp_type = s->optional<std::string>("ksp_type", o.ksp_type);
+  const std::string default_pc = o.pc_type;
   o.pc_type = s->optional<std::string>("pc_type", o.pc_type);
+  if (o.pc_type != default_pc) {
+    // The defaults' tuning belongs to the default preconditioner.
+    o.hypre_type.clear();
+    o.extra_options.clear();
+  }
   o.hypre_type = s->optional<std::string>("hypre_type", o.hypre_type);
   o.relative_tolerance =
       s->optional<double>("relative_tolerance", o.relative_tolerance, Range::between(0, 1));
