@@ -142,6 +142,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   std::int64_t cells_total = 0;
   for (const auto& g : grids)
     cells_total += g.topology.n_cells();
+  const std::size_t n_grids = grids.size();
 
   if (mode == Mode::check) {
     // PETSc judges the solver options; build the solvers once to ask it.
@@ -207,7 +208,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       options.vtk_interval = header.vtk_interval;
       options.checkpoint_interval = header.checkpoint_interval;
       options.restart_from = args.restart;
-      summary["flow"] = run_flow(grids, *flow, options, out, comm, log);
+      summary["flow"] = run_flow(std::move(grids), *flow, options, out, comm, log);
       if (args.restart)
         summary["restarted_from"] = args.restart->string();
       summary["solver"] = flow->pimple.steady ? "SIMPLE" : "PIMPLE";
@@ -221,7 +222,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     summary["wall_time_s"] = comm.max(wall);
     summary["status"] = "ok";
-    log.info("total " + std::to_string(cells_total) + " cells in " + std::to_string(grids.size()) +
+    log.info("total " + std::to_string(cells_total) + " cells in " + std::to_string(n_grids) +
              " grid(s); wall time " + std::to_string(comm.max(wall)) + " s");
     if (comm.rank() == 0)
       out.write_summary(summary);

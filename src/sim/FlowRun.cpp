@@ -62,9 +62,8 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
 
 }  // namespace
 
-Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
-              const FlowRunOptions& options, const OutputDirectory& out, const Communicator& comm,
-              Log& log) {
+Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const FlowRunOptions& options,
+              const OutputDirectory& out, const Communicator& comm, Log& log) {
   const bool write_vtk = options.write_vtk;
   const int vtk_interval = options.vtk_interval;
   if (grids.size() != 1) {
@@ -72,8 +71,13 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
                      std::to_string(grids.size()) +
                      " (overset coupling of several grids comes with the assembly issue)");
   }
-  const ComponentGrid& grid = grids.front();
-  GridFlow flow_solver(grid, flow, comm, log);
+  ComponentGrid& grid = grids.front();
+  // From here on the rank's part is all there is: the whole grid (as large
+  // again as the part on one rank) is freed before the solver is built.
+  LocalMesh part = partition_grid(grid, comm);
+  grid.topology = MeshTopology{};
+  grid.geometry = MeshGeometry{};
+  GridFlow flow_solver(grid, std::move(part), flow, comm, log);
   PimpleSolver& solver = flow_solver.solver();
   const LocalMesh& local = flow_solver.local();
 
@@ -87,7 +91,7 @@ Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
       << "step,time,residual_ux,residual_uy,residual_uz,residual_p,continuity_error,iterations_"
          "u,iterations_p";
   for (Index p : wall_patches) {
-    const std::string& n = grid.topology.patches[p].name;
+    const std::string& n = local.topology.patches[p].name;
     for (const char* part : {"pressure", "viscous"}) {
       for (const char* axis : {"x", "y", "z"})
         history_header << ",force_" << part << "_" << axis << "_" << n;

@@ -27,10 +27,11 @@ struct FlowRunOptions {
 };
 
 /// Solves the flow of `flow` on `grids` and returns the summary's flow part.
+/// Takes the grids because it frees each whole-grid mesh once the rank's part
+/// is extracted (DESIGN.md: every rank keeps only its part).
 /// Throws NumericalError (after writing the last good fields to vtk/) when the
 /// solution blows up, InputError for a case it cannot run. Collective.
-Json run_flow(const std::vector<ComponentGrid>& grids, const FlowCase& flow,
-              const FlowRunOptions& options, const OutputDirectory& out, const Communicator& comm,
-              Log& log);
+Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const FlowRunOptions& options,
+              const OutputDirectory& out, const Communicator& comm, Log& log);
 
 }  // namespace oversea

@@ -9,13 +9,6 @@
 namespace oversea {
 namespace {
 
-LocalMesh place_and_partition(const ComponentGrid& grid, const Communicator& comm) {
-  // The flow is solved in the grid's placed (inertial) frame.
-  const MeshGeometry placed = transform_geometry(grid.geometry, grid.transform);
-  const auto ranks = partition_rcb(placed.cell_centre, comm.size());
-  return extract_local_mesh(grid.topology, placed, ranks, comm.rank());
-}
-
 // A 2-D grid has all `empty` face normals along one axis: that velocity
 // component is not solved.
 void detect_two_d(const ComponentGrid& grid, const LocalMesh& local, const Communicator& comm,
@@ -42,9 +35,20 @@ void detect_two_d(const ComponentGrid& grid, const LocalMesh& local, const Commu
 
 }  // namespace
 
+LocalMesh partition_grid(const ComponentGrid& grid, const Communicator& comm) {
+  // The flow is solved in the grid's placed (inertial) frame.
+  const MeshGeometry placed = transform_geometry(grid.geometry, grid.transform);
+  const auto ranks = partition_rcb(placed.cell_centre, comm.size());
+  return extract_local_mesh(grid.topology, placed, ranks, comm.rank());
+}
+
 GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Communicator& comm,
                    Log& log, const BoundaryOverride& override_boundary)
-    : m_local(place_and_partition(grid, comm)),
+    : GridFlow(grid, partition_grid(grid, comm), flow, comm, log, override_boundary) {}
+
+GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& flow,
+                   const Communicator& comm, Log& log, const BoundaryOverride& override_boundary)
+    : m_local(std::move(local)),
       m_dofs(comm, {&m_local}),
       m_momentum_matrix(comm, m_dofs, m_local),
       m_pressure_matrix(comm, m_dofs, m_local),
@@ -62,7 +66,7 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
         kinematic_pressure = *spec.pressure / flow.fluid.density;
       bc = make_flow_boundary(
           spec.type, spec.velocity, kinematic_pressure, flow.free_stream,
-          "grid '" + grid.name + "', patch '" + grid.topology.patches[p].name + "'");
+          "grid '" + grid.name + "', patch '" + m_local.topology.patches[p].name + "'");
     }
     boundaries.push_back(std::move(bc));
   }
@@ -113,6 +117,9 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
   } else {
     m_solver->initialise(flow.initial_velocity, 0.0);
   }
+  // The solver keeps the geometry it needs (FvGeometry); the local mesh's copy
+  // only served to build the boundary conditions.
+  m_local.geometry = MeshGeometry{};
 }
 
 }  // namespace oversea

@@ -22,6 +22,9 @@ namespace oversea {
 using BoundaryOverride =
     std::function<std::unique_ptr<FlowBoundary>(const LocalMesh& mesh, Index patch)>;
 
+/// This rank's part of `grid`, partitioned in its placed (inertial) frame.
+LocalMesh partition_grid(const ComponentGrid& grid, const Communicator& comm);
+
 /// One grid's flow, ready to step. Not copyable or movable: the solver keeps
 /// references to the mesh and the linear solvers.
 class GridFlow {
@@ -30,11 +33,18 @@ class GridFlow {
   /// solvers. Collective. Throws InputError for boundary types the flow cannot use.
   GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Communicator& comm, Log& log,
            const BoundaryOverride& override_boundary = {});
+  /// The same on a part made by partition_grid(grid, comm), so that the
+  /// caller can free the whole grid's mesh first (only its name, patch
+  /// conditions and transform are used).
+  GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& flow,
+           const Communicator& comm, Log& log, const BoundaryOverride& override_boundary = {});
   GridFlow(const GridFlow&) = delete;
   GridFlow& operator=(const GridFlow&) = delete;
 
   PimpleSolver& solver() { return *m_solver; }
   const PimpleSolver& solver() const { return *m_solver; }
+  /// This rank's part of the grid: topology and halo plan. Its geometry is
+  /// released once the solver holds its own (use solver().geometry()).
   const LocalMesh& local() const { return m_local; }
   /// Makes the next solve of each system build its preconditioner afresh.
   void rebuild_preconditioners() {
