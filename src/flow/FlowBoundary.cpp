@@ -70,6 +70,19 @@ class Slip final : public FlowBoundary {
   bool extrapolates_pressure() const override { return false; }
 };
 
+// The outer boundary of an overset component grid: its adjacent cells are
+// receptors whose rows are interpolation, so the face values only close the
+// stencils of those cells (zero gradient for everything).
+class OversetBoundary final : public FlowBoundary {
+ public:
+  void update(const FvGeometry&, Index p, FlowState& s) const override {
+    for (int i = 0; i < 3; ++i)
+      set_patch(s.velocity[i], p, BcKind::fixed_gradient, 0.0);
+    set_patch(s.pressure, p, BcKind::fixed_gradient, 0.0);
+  }
+  bool fixes_flux() const override { return false; }
+};
+
 // Far field: inflow faces (free stream entering) take the free-stream velocity
 // with p zero-gradient; outflow faces have velocity zero-gradient and p fixed
 // at the reference, decided per face by the sign of u∞·S.
@@ -182,6 +195,8 @@ std::unique_ptr<FlowBoundary> make_flow_boundary(const std::string& type,
     return std::make_unique<Slip>();
   if (type == "far-field")
     return std::make_unique<FarField>(free_stream, pressure.value_or(0.0));
+  if (type == "overset")
+    return std::make_unique<OversetBoundary>();
   throw InputError(where + ": boundary type '" + type +
                    "' is not available to the flow solver in this version");
 }

@@ -1,7 +1,9 @@
 #include "flow/PimpleSolver.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/Error.hpp"
@@ -82,6 +84,36 @@ PimpleSolver::PimpleSolver(const Communicator& comm, const LocalMesh& mesh,
       m_reference_cell = c;
   }
   initialise(Vec3::Zero(), 0.0);
+}
+
+void PimpleSolver::set_overset(OversetRows rows) {
+  if (!rows.role.empty() && rows.role.size() != static_cast<std::size_t>(m_geometry.n_cells))
+    throw std::logic_error("PimpleSolver::set_overset: roles for another mesh");
+  m_overset = std::move(rows);
+  if (m_overset.role.empty())
+    return;
+  // The reference cell must be solved by the flow equations: the lowest
+  // global id among field cells.
+  GlobalIndex mine = std::numeric_limits<GlobalIndex>::max();
+  for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
+    if (m_overset.is_field(c))
+      mine = std::min(mine, m_mesh.topology.cell_global_ids[c]);
+  }
+  const double lowest = m_comm.min(static_cast<double>(mine));
+  m_reference_cell = -1;
+  for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
+    if (static_cast<double>(m_mesh.topology.cell_global_ids[c]) == lowest)
+      m_reference_cell = c;
+  }
+  for (int i = 0; i < 3; ++i) {
+    interpolate_receptors(m_overset, m_state.velocity[i].cells);
+    m_old[i] = m_old_old[i] = m_state.velocity[i].cells;
+  }
+}
+
+void PimpleSolver::impose_overset(const std::vector<Real>& x, FaceMatrix& m) const {
+  impose_overset_rows(m_overset, x, m_geometry.n_owned_cells, m_geometry.n_internal_faces,
+                      m_geometry.owner, m_geometry.neighbour, m);
 }
 
 void PimpleSolver::initialise(const Vec3& velocity, Real pressure) {
@@ -310,6 +342,7 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       with_pressure.source[c] -= g.volume[c] * grad_p[c][i];
     if (!m_options.solve_component[i])
       continue;
+    impose_overset(m_state.velocity[i].cells, with_pressure);
     report.velocity_residual[i] =
         normalised_residual(m_comm, g, with_pressure, m_state.velocity[i].cells);
     if (m_options.momentum_predictor) {
@@ -440,6 +473,7 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       }
       for (Index f = g.n_internal_faces; f < g.n_faces; ++f)
         pm.source[g.owner[f]] -= flux_star[f];
+      impose_overset(p.cells, pm);
       if (m_needs_reference && m_reference_cell >= 0) {
         // Fix the pressure level near zero at the reference cell (OpenFOAM's
         // setReference with p_ref = 0: the source term p_ref·a_P vanishes).
@@ -494,8 +528,10 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     if (g.owner[f] < n)
       total += std::abs(m_state.flux[f]);
   }
-  for (Index c = 0; c < n; ++c)
-    imbalance += std::abs(net[c]);
+  for (Index c = 0; c < n; ++c) {
+    if (m_overset.is_field(c))
+      imbalance += std::abs(net[c]);
+  }
   report.continuity_error = m_comm.sum(imbalance) / (m_comm.sum(total) + 1e-300);
 
   check_divergence();
@@ -512,6 +548,8 @@ void PimpleSolver::check_divergence() const {
   Index worst_cell = -1;
   Real worst_speed = 0;
   for (Index c = 0; c < n && worst_kind < 2; ++c) {
+    if (!m_overset.role.empty() && m_overset.role[c] == OversetRole::hole)
+      continue;
     const Real ux = m_state.velocity[0].cells[c], uy = m_state.velocity[1].cells[c],
                uz = m_state.velocity[2].cells[c];
     const Real speed = std::sqrt(ux * ux + uy * uy + uz * uz);
@@ -557,8 +595,16 @@ void PimpleSolver::correct_velocity(const std::array<std::vector<Real>, 3>& h_by
       std::fill(u.begin(), u.end(), 0.0);
       continue;
     }
-    for (Index c = 0; c < m_geometry.n_owned_cells; ++c)
-      u[c] = h_by_a[i][c] - r_a[c] * grad_p[c][i];
+    for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
+      if (m_overset.is_field(c))
+        u[c] = h_by_a[i][c] - r_a[c] * grad_p[c][i];
+    }
+    // Receptors follow their donors: the interpolation row holds again for
+    // the corrected velocity (holes keep their values).
+    if (!m_overset.role.empty()) {
+      exchange(u);
+      interpolate_receptors(m_overset, u);
+    }
     exchange(u);
   }
 }

@@ -18,6 +18,7 @@
 #include "core/Communicator.hpp"
 #include "flow/FlowBoundary.hpp"
 #include "flow/PimpleOptions.hpp"
+#include "fv/OversetRows.hpp"
 #include "mesh/Partition.hpp"
 
 namespace oversea {
@@ -57,6 +58,14 @@ class PimpleSolver {
   /// Taylor–Green).
   void initialise(const std::function<Vec3(const Vec3&)>& velocity,
                   const std::function<Real(const Vec3&)>& pressure);
+  /// Overset coupling of this rank's cells: receptor rows and holes in every
+  /// system from the next step on. The matrices given to the solvers carry
+  /// its extra couplings, so their PETSc pattern must include
+  /// overset_pattern(rows). The pressure reference, if the case needs one,
+  /// moves to a field cell.
+  void set_overset(OversetRows rows);
+  const OversetRows& overset() const { return m_overset; }
+
   /// A body-force source per unit mass, evaluated at cell centroids [m/s²].
   void set_body_force(std::function<Vec3(const Vec3&)> force) { m_body_force = std::move(force); }
 
@@ -98,8 +107,10 @@ class PimpleSolver {
   bool m_needs_reference = true;
   Index m_reference_cell = -1;  // owned cell holding global id 0 of this grid, or −1
   std::function<Vec3(const Vec3&)> m_body_force;
+  OversetRows m_overset;
 
   void update_boundaries();
+  void impose_overset(const std::vector<Real>& x, FaceMatrix& m) const;
   /// Throws NumericalError on every rank when a value is not finite or a
   /// speed exceeds the limit, naming the field, the cell and where it is.
   void check_divergence() const;

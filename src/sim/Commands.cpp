@@ -10,6 +10,7 @@
 #include "core/Error.hpp"
 #include "linalg/LinearSolver.hpp"
 #include "sim/BuildInfo.hpp"
+#include "sim/CaseAssembly.hpp"
 #include "sim/ComponentGrid.hpp"
 #include "sim/DemoCase.hpp"
 #include "sim/FlowCase.hpp"
@@ -134,6 +135,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   const CaseSection root = doc.root();
   const CaseHeader header = read_header(root, fallback_name);
   std::vector<ComponentGrid> grids = read_component_grids(root);
+  const AssemblyOptions assembly_options = read_assembly_options(root);
   std::optional<FlowCase> flow;
   if (has_flow(root))
     flow = read_flow_case(root);
@@ -176,7 +178,12 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   summary["ranks"] = comm.size();
   summary["status"] = "running";
   try {
-    Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log);
+    std::unique_ptr<CaseAssembly> assembly;
+    if (needs_assembly(grids)) {
+      assembly = assemble_case(grids, assembly_options, log);
+      summary["assembly"] = assembly_json(*assembly);
+    }
+    Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log, assembly.get());
     summary["cells_total"] = static_cast<long long>(cells_total);
     summary["grids"] = grid_json;
     if (args.restart && flow && flow->verification &&
@@ -208,6 +215,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       options.vtk_interval = header.vtk_interval;
       options.checkpoint_interval = header.checkpoint_interval;
       options.restart_from = args.restart;
+      options.assembly = assembly.get();
       summary["flow"] = run_flow(std::move(grids), *flow, options, out, comm, log);
       if (args.restart)
         summary["restarted_from"] = args.restart->string();

@@ -85,6 +85,8 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
     grid.notes = std::move(made.notes);
     if (auto t = g.optional_section("transform"))
       grid.transform = read_transform(*t);
+    if (g.has("priority"))
+      grid.priority = g.required<int>("priority");
 
     grid.patches.resize(grid.topology.patches.size());
     for (std::size_t p = 0; p < grid.topology.patches.size(); ++p) {

@@ -36,6 +36,8 @@ struct ComponentGrid {
   std::optional<SurfaceMesh> body_surface;
   std::vector<PatchSpec> patches;  ///< boundary condition of each patch, by patch index
   std::vector<std::string> notes;  ///< the generator's choices
+  /// Overset: overrides cell size when grids overlap (higher wins).
+  std::optional<int> priority;
 };
 
 /// Reads the case's `grids:` list, generates each grid and computes its

@@ -128,8 +128,8 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type =
-        v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "taylor-green"});
+    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder",
+                                   "taylor-green", "uniform-flow"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -150,7 +150,7 @@ FlowCase read_flow_case(const CaseSection& root) {
         throw InputError(v->where("type") + ": " + v->path() +
                          ": the Taylor-Green vortex decays in time; set time.mode: transient");
       }
-    } else {
+    } else if (spec.type == "manufactured-solution") {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (!c.pimple.steady) {
         throw InputError(v->where("type") + ": " + v->path() +

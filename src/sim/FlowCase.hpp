@@ -14,8 +14,8 @@ namespace oversea {
 
 /// A comparison against published data computed at the end of a run.
 struct VerificationSpec {
-  std::string type;       ///< "ghia-cavity" or "manufactured-solution"
-  int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
+  std::string type;  ///< ghia-cavity, manufactured-solution, cylinder, taylor-green, uniform-flow
+  int reynolds = 0;  ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
   int levels = 3;         ///< manufactured-solution: grids, each refined by 2
   // cylinder: reference quantities, the wall patch, and for shedding the time

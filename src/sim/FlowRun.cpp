@@ -12,6 +12,7 @@
 #include "sim/FlowCheckpoint.hpp"
 #include "sim/GhiaComparison.hpp"
 #include "sim/GridFlow.hpp"
+#include "sim/OversetSystem.hpp"
 #include "sim/VtkWriter.hpp"
 
 namespace oversea {
@@ -27,7 +28,8 @@ std::string fixed(double v, int precision = 6) {
 // Writes the flow fields of the owned cells of one grid.
 void write_fields(const std::filesystem::path& dir, const std::string& name,
                   const ComponentGrid& grid, const LocalMesh& local, const FlowState& state,
-                  const Communicator& comm, PvdCollection& series, double time, int index) {
+                  const OversetRows& overset, const Communicator& comm, PvdCollection& series,
+                  double time, int index) {
   const MeshTopology& t = local.topology;
   std::vector<Vec3> u(t.n_owned_cells);
   std::vector<double> p(t.n_owned_cells);
@@ -38,6 +40,16 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
   CellFields fields(t.n_owned_cells);
   fields.add_vector("velocity", u);
   fields.add_scalar("kinematic_pressure", p);
+  if (!overset.role.empty()) {
+    // iblank as in `oversea mesh`: 1 field, 0 hole, −1 receptor.
+    std::vector<double> iblank(t.n_owned_cells);
+    for (Index c = 0; c < t.n_owned_cells; ++c) {
+      iblank[c] = overset.role[c] == OversetRole::field      ? 1.0
+                  : overset.role[c] == OversetRole::receptor ? -1.0
+                                                             : 0.0;
+    }
+    fields.add_scalar("iblank", std::move(iblank));
+  }
   const auto points = transform_points(t.points, grid.transform);
   const std::string stem = name + "_" + std::to_string(index);
   std::string file;
@@ -66,18 +78,30 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
               const OutputDirectory& out, const Communicator& comm, Log& log) {
   const bool write_vtk = options.write_vtk;
   const int vtk_interval = options.vtk_interval;
-  if (grids.size() != 1) {
-    throw InputError("this version solves the flow on one grid; the case has " +
-                     std::to_string(grids.size()) +
-                     " (overset coupling of several grids comes with the assembly issue)");
+  if (grids.size() != 1 && !options.assembly)
+    throw std::logic_error("run_flow: several grids without their overset assembly");
+  // An overset case is solved on the grids joined into one mesh, coupled by
+  // the receptor rows.
+  std::optional<CompositeGrid> composite;
+  if (options.assembly) {
+    composite = combine_grids(grids);
+    grids.clear();
   }
-  ComponentGrid& grid = grids.front();
+  ComponentGrid& grid = composite ? composite->grid : grids.front();
   // From here on the rank's part is all there is: the whole grid (as large
   // again as the part on one rank) is freed before the solver is built.
   LocalMesh part = partition_grid(grid, comm);
+  OversetRows rows;
+  if (composite) {
+    rows = overset_rows(options.assembly->connectivity, composite->cell_offset, part);
+    log.info(
+        "overset: " +
+        std::to_string(comm.sum(std::int64_t{static_cast<std::int64_t>(rows.receptors.size())})) +
+        " receptor rows in the momentum and pressure systems");
+  }
   grid.topology = MeshTopology{};
   grid.geometry = MeshGeometry{};
-  GridFlow flow_solver(grid, std::move(part), flow, comm, log);
+  GridFlow flow_solver(grid, std::move(part), flow, comm, log, {}, std::move(rows));
   PimpleSolver& solver = flow_solver.solver();
   const LocalMesh& local = flow_solver.local();
 
@@ -202,7 +226,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         history_cl.push_back(cl);
       }
       if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
-        write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time, step);
+        write_fields(out.vtk(), grid.name, grid, local, solver.state(), solver.overset(), comm,
+                     series, time, step);
       }
       if (comm.rank() == 0 && (step % 20 == 0))
         write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
@@ -221,8 +246,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     if (comm.rank() == 0)
       write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
     PvdCollection last_series;
-    write_fields(out.vtk(), grid.name + "_last_good", grid, local, last_good, comm, last_series,
-                 last_good_time, step - 1);
+    write_fields(out.vtk(), grid.name + "_last_good", grid, local, last_good, solver.overset(),
+                 comm, last_series, last_good_time, step - 1);
     throw NumericalError(std::string(e.what()) + " at step " + std::to_string(step) + " (t = " +
                          fixed(time) + "); the last good fields (step " + std::to_string(step - 1) +
                          ") are in " + (out.vtk() / (grid.name + "_last_good_flow.pvd")).string());
@@ -233,8 +258,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
   checkpoint(std::min(step, flow.steps));
   if (write_vtk)
-    write_fields(out.vtk(), grid.name, grid, local, solver.state(), comm, series, time,
-                 std::min(step, flow.steps));
+    write_fields(out.vtk(), grid.name, grid, local, solver.state(), solver.overset(), comm, series,
+                 time, std::min(step, flow.steps));
 
   Json j = Json::object();
   j["solver"] = flow.pimple.steady ? "SIMPLE" : "PIMPLE";
@@ -272,6 +297,24 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       log.warn("cylinder: fewer than two shedding periods after t = " +
                fixed(flow.verification->analysis_start) + "; no Strouhal number");
     }
+  }
+  if (flow.verification && flow.verification->type == "uniform-flow") {
+    // A uniform stream is an exact solution: every solved or interpolated cell
+    // must keep it (free-stream preservation across the overset coupling).
+    const Real speed = flow.free_stream.norm();
+    if (!(speed > 0))
+      throw InputError("verification.type uniform-flow needs a non-zero flow.free_stream");
+    const FlowState& st = solver.state();
+    Real worst = 0;
+    for (Index c = 0; c < local.topology.n_owned_cells; ++c) {
+      if (!solver.overset().role.empty() && solver.overset().role[c] == OversetRole::hole)
+        continue;
+      const Vec3 u(st.velocity[0].cells[c], st.velocity[1].cells[c], st.velocity[2].cells[c]);
+      worst = std::max(worst, (u - flow.free_stream).norm());
+    }
+    j["max_velocity_deviation"] = comm.max(worst) / speed;
+    log.info("uniform flow: max |u - U| / |U| = " +
+             fixed(j.at("max_velocity_deviation").number(), 3));
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =

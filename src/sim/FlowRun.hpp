@@ -10,6 +10,7 @@
 #include "core/Communicator.hpp"
 #include "core/Json.hpp"
 #include "core/Log.hpp"
+#include "sim/CaseAssembly.hpp"
 #include "sim/ComponentGrid.hpp"
 #include "sim/FlowCase.hpp"
 #include "sim/OutputDirectory.hpp"
@@ -24,6 +25,9 @@ struct FlowRunOptions {
   int checkpoint_interval = 0;  ///< checkpoint every N steps (0: at the end only)
   /// Output directory of an earlier run of the case to continue from.
   std::optional<std::filesystem::path> restart_from;
+  /// Overset connectivity of the grids (several grids or overset patches);
+  /// the grids are then solved as one composite mesh.
+  const CaseAssembly* assembly = nullptr;
 };
 
 /// Solves the flow of `flow` on `grids` and returns the summary's flow part.

@@ -47,11 +47,12 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
     : GridFlow(grid, partition_grid(grid, comm), flow, comm, log, override_boundary) {}
 
 GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& flow,
-                   const Communicator& comm, Log& log, const BoundaryOverride& override_boundary)
+                   const Communicator& comm, Log& log, const BoundaryOverride& override_boundary,
+                   OversetRows overset)
     : m_local(std::move(local)),
       m_dofs(comm, {&m_local}),
-      m_momentum_matrix(comm, m_dofs, m_local),
-      m_pressure_matrix(comm, m_dofs, m_local),
+      m_momentum_matrix(comm, m_dofs, m_local, overset_pattern(overset)),
+      m_pressure_matrix(comm, m_dofs, m_local, overset_pattern(overset)),
       m_momentum_solver(comm, "momentum", flow.momentum_solver, "solver.momentum"),
       m_pressure_solver(comm, "pressure", flow.pressure_solver, "solver.pressure") {
   std::vector<std::unique_ptr<FlowBoundary>> boundaries;
@@ -117,6 +118,8 @@ GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& f
   } else {
     m_solver->initialise(flow.initial_velocity, 0.0);
   }
+  if (!overset.role.empty())
+    m_solver->set_overset(std::move(overset));
   // The solver keeps the geometry it needs (FvGeometry); the local mesh's copy
   // only served to build the boundary conditions.
   m_local.geometry = MeshGeometry{};

@@ -37,7 +37,8 @@ class GridFlow {
   /// caller can free the whole grid's mesh first (only its name, patch
   /// conditions and transform are used).
   GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& flow,
-           const Communicator& comm, Log& log, const BoundaryOverride& override_boundary = {});
+           const Communicator& comm, Log& log, const BoundaryOverride& override_boundary = {},
+           OversetRows overset = {});
   GridFlow(const GridFlow&) = delete;
   GridFlow& operator=(const GridFlow&) = delete;
 

@@ -43,7 +43,7 @@ CellFields quality_fields(const LocalMesh& local, const CellQuality& q, const Me
 }  // namespace
 
 Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& out, bool write_vtk,
-                const Communicator& comm, Log& log) {
+                const Communicator& comm, Log& log, const CaseAssembly* assembly) {
   Json result = Json::array();
   PvdCollection grid_series, body_series;
   for (std::size_t gi = 0; gi < grids.size(); ++gi) {
@@ -116,7 +116,14 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
         extract_local_mesh(grid.topology, grid.geometry, cell_rank, comm.rank());
     j["cells_per_rank_max"] = comm.max(static_cast<double>(local.topology.n_owned_cells));
     if (write_vtk) {
-      const CellFields fields = quality_fields(local, q, grid.geometry, comm.rank());
+      CellFields fields = quality_fields(local, q, grid.geometry, comm.rank());
+      if (assembly) {
+        const std::vector<int> iblank = assembly->connectivity.iblank_of(static_cast<int>(gi));
+        std::vector<double> mine(local.topology.n_owned_cells);
+        for (Index c = 0; c < local.topology.n_owned_cells; ++c)
+          mine[c] = iblank[local.topology.cell_global_ids[c]];
+        fields.add_scalar("iblank", std::move(mine));
+      }
       const auto points = transform_points(local.topology.points, grid.transform);
       std::string index_file;
       if (comm.size() == 1) {

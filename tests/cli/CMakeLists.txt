@@ -28,6 +28,11 @@ add_test(NAME restart COMMAND ${OVERSEA_PYTHON} -m unittest -v test_restart
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(restart PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)
 
+# Overset assembly and coupling through the command.
+add_test(NAME overset COMMAND ${OVERSEA_PYTHON} -m unittest -v test_overset
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(overset PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)
+
 # The flow solver against published data, at a resolution CI can afford, and
 # 1 vs 2 ranks. The full-resolution cases carry the label `long`.
 add_test(NAME flow-verification COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow

@@ -109,10 +109,30 @@ TEST(FlowBoundary, PrescribedVelocityEvaluatesAtFaceCentroids) {
   EXPECT_NEAR(c.state.velocity[2].bcs[p].value[0], 7.0, 1e-15);
 }
 
-TEST(FlowBoundary, OversetIsNotAFlowConditionYet) {
-  EXPECT_THROW(make_flow_boundary("overset", std::nullopt, std::nullopt, Vec3::Zero(),
-                                  "grid 'o', patch 'outer'"),
-               InputError);
+TEST(FlowBoundary, OversetBoundaryOnlyClosesTheReceptorStencils) {
+  // Its cells are receptors (interpolation rows): zero gradient for all, and
+  // neither the flux nor the pressure level is set there.
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  auto overset =
+      make_flow_boundary("overset", std::nullopt, std::nullopt, Vec3(1, 0, 0), "grid 'o'");
+  overset->update(c.g, p, c.state);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(c.state.velocity[i].bcs[p].kind, BcKind::fixed_gradient);
+    EXPECT_EQ(c.state.velocity[i].bcs[p].value[0], 0.0);
+  }
+  EXPECT_EQ(c.state.pressure.bcs[p].kind, BcKind::fixed_gradient);
+  EXPECT_FALSE(overset->fixes_flux());
+  EXPECT_FALSE(overset->fixes_pressure());
+}
+
+TEST(FlowBoundary, UnknownTypeNamesThePatch) {
+  try {
+    make_flow_boundary("periodic", std::nullopt, std::nullopt, Vec3::Zero(), "grid 'o', patch 'a'");
+    FAIL() << "no exception";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("grid 'o', patch 'a'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -1,0 +1,41 @@
+#pragma once
+// Overset assembly of a case's component grids: the assembly section's
+// options, the descriptors handed to assembly/, and the per-grid statistics
+// for the log and summary.json.
+
+#include <memory>
+#include <vector>
+
+#include "assembly/AssemblyOptions.hpp"
+#include "assembly/OversetConnectivity.hpp"
+#include "assembly/OversetGrid.hpp"
+#include "core/CaseSection.hpp"
+#include "core/Json.hpp"
+#include "core/Log.hpp"
+#include "sim/ComponentGrid.hpp"
+
+namespace oversea {
+
+/// Whether the grids need assembly: several grids, or any `overset` patch.
+bool needs_assembly(const std::vector<ComponentGrid>& grids);
+
+/// The optional `assembly:` section (fringe_layers, max_orphans,
+/// implicit_hole_cutting), finished.
+AssemblyOptions read_assembly_options(const CaseSection& root);
+
+/// The grids and their connectivity. The descriptors point into `grids`,
+/// which must outlive this.
+struct CaseAssembly {
+  std::vector<OversetGrid> descriptors;
+  OversetConnectivity connectivity;
+};
+
+/// Assembles the grids as placed and logs each grid's counts. Throws
+/// InputError (orphans above the limit, names the grid and where).
+std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& grids,
+                                            const AssemblyOptions& options, Log& log);
+
+/// Per-grid statistics for summary.json.
+Json assembly_json(const CaseAssembly& assembly);
+
+}  // namespace oversea

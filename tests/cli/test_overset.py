@@ -1,0 +1,97 @@
+"""Overset grids through the command: assembly statistics in the log and
+summary.json, iblank in the VTK files, free-stream preservation across the
+receptor rows, and clear errors for orphans and for what is not there yet."""
+import json
+import pathlib
+import shutil
+import tempfile
+import unittest
+
+from test_cli import SOURCE, run
+
+
+def cell_array(vtu, name):
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLUnstructuredGridReader()
+    r.SetFileName(str(vtu))
+    r.Update()
+    a = r.GetOutput().GetCellData().GetArray(name)
+    return None if a is None else vtk_to_numpy(a)
+
+
+class OversetTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-overset-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_mesh_reports_assembly_and_writes_iblank(self):
+        out = self.tmp / "mesh"
+        r = run("mesh", SOURCE / "cases/meshing/cylinder-overset.yaml", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("assembly: grid 'background'", r.stdout)
+        a = json.loads((out / "summary.json").read_text())["assembly"]
+        self.assertEqual(a["orphans"], 0)
+        background, cylinder = a["grids"]
+        self.assertGreater(background["body_hole"], 0)      # cells inside the cylinder
+        self.assertGreater(background["hole"], background["body_hole"])  # and cut by the finer grid
+        self.assertGreater(background["receptor"], 0)
+        self.assertEqual(cylinder["hole"], 0)
+        self.assertGreater(cylinder["receptor"], 0)         # its outer ring
+        for g in a["grids"]:
+            self.assertEqual(g["field"] + g["receptor"] + g["hole"] + g["orphan"],
+                             {"background": 9600, "cylinder": 3552}[g["name"]])
+        iblank = cell_array(out / "vtk/background.vtu", "iblank")
+        self.assertIsNotNone(iblank)
+        self.assertEqual(sorted(set(iblank.tolist())), [-1.0, 0.0, 1.0])
+        self.assertEqual(int((iblank == 0).sum()), background["hole"])
+
+    def test_uniform_stream_is_preserved_to_round_off(self):
+        out = self.tmp / "uniform"
+        r = run("run", SOURCE / "cases/verification/uniform-flow-overset.yaml", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        self.assertLess(flow["max_velocity_deviation"], 1e-12)
+        iblank = cell_array(out / "vtk/overset_20.vtu", "iblank")
+        self.assertIn(-1.0, iblank.tolist())
+
+    def test_orphans_above_the_limit_stop_with_the_grid_and_count(self):
+        # The O-grid pushed past the background's edge: its outer cells there
+        # have no donor.
+        r = run("mesh", SOURCE / "cases/meshing/cylinder-overset.yaml", "--out", self.tmp / "o",
+                "--set", "grids.cylinder.transform.translation=[15.0,0.0,0.0]")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("grid 'cylinder'", r.stderr)
+        self.assertIn("orphans", r.stderr)
+
+    def test_two_ranks_give_the_one_rank_answer(self):
+        # The composite mesh is partitioned by position, so a receptor and its
+        # donors (same place, other grid) land on the same rank or in its
+        # ghost layer; the receptor rows then couple across ranks like faces.
+        forces = []
+        for ranks in (None, 2):
+            out = self.tmp / f"r{ranks}"
+            r = run("run", SOURCE / "cases/verification/cylinder-re40-overset.yaml", "--out", out,
+                    "--set", "time.steps=20", mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rows = (out / "history.csv").read_text().splitlines()
+            header = rows[0].split(",")
+            last = dict(zip(header, map(float, rows[-1].split(","))))
+            forces.append((last["force_pressure_x_cylinder/wall"], last["force_viscous_x_cylinder/wall"]))
+        for a, b in zip(*forces):
+            self.assertAlmostEqual(a, b, delta=1e-5 * abs(a))
+
+    def test_donors_on_another_rank_are_refused_clearly(self):
+        # On this three-grid case some receptor's donor lies beyond the other
+        # rank's ghost layer: the run must stop with the reason, not hang.
+        r = run("run", SOURCE / "cases/verification/cylinder-re100-overset.yaml", "--out", self.tmp / "r2",
+                "--set", "time.steps=1", mpi_ranks=2)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("lies on another rank", r.stderr)
+        self.assertIn("until donor halos arrive", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
