@@ -70,18 +70,24 @@ void log_banner(Log& log, const Communicator& comm, Mode mode, const std::string
   log.info("built with " + libs.str());
 }
 
-// The case's first grid refined by 2^k in every direction that has more than
-// one cell (k = 0 … levels − 1), generated from the same case with the cell
-// counts overridden. Only Cartesian boxes can be refined this way so far.
-std::vector<ComponentGrid> refined_levels(const CaseDocument& doc, const CaseSection& root,
-                                          std::vector<ComponentGrid>& base, int levels) {
-  if (base.size() != 1 || base.front().generator != "cartesian-box") {
-    throw InputError(
-        root.where("verification") +
-        ": verification: a manufactured-solution study needs exactly one cartesian-box grid");
+// The case's grids refined by 2^k in every direction that has more than one
+// cell (k = 0 … levels − 1), generated from the same case with the cell
+// counts overridden. Only Cartesian boxes can be refined this way so far
+// (their `distortion` maps every level alike, so a distorted box is a
+// curvilinear grid refined).
+std::vector<std::vector<ComponentGrid>> refined_levels(const CaseDocument& doc,
+                                                       const CaseSection& root,
+                                                       std::vector<ComponentGrid>& base,
+                                                       int levels) {
+  const std::vector<CaseSection> grid_sections = root.sections("grids");
+  for (std::size_t g = 0; g < base.size(); ++g) {
+    if (base[g].generator != "cartesian-box") {
+      throw InputError(grid_sections[g].where("generator") +
+                       ": verification: a manufactured-solution study refines cartesian-box "
+                       "grids only; grid '" +
+                       base[g].name + "' is a " + base[g].generator);
+    }
   }
-  const CaseSection generator = root.sections("grids")[0].section("generator");
-  const std::vector<int> cells = generator.required<std::vector<int>>("cells");
   // Stretching is refined with the grid so the levels map the same way: a
   // geometric ratio r becomes r^(1/2^k), an end-cell size h becomes h/2^k.
   struct Stretch {
@@ -89,41 +95,47 @@ std::vector<ComponentGrid> refined_levels(const CaseDocument& doc, const CaseSec
     double value;
     bool is_ratio;
   };
-  std::vector<Stretch> stretches;
-  if (auto st = generator.optional_section("stretching")) {
-    for (const std::string axis : {"x", "y", "z"}) {
-      if (auto a = st->optional_section(axis)) {
-        if (a->has("growth_ratio"))
-          stretches.push_back({axis, "growth_ratio", a->required<double>("growth_ratio"), true});
-        if (a->has("first_cell_height")) {
-          stretches.push_back(
-              {axis, "first_cell_height", a->required<double>("first_cell_height"), false});
+  std::vector<std::vector<int>> cells(base.size());
+  std::vector<std::vector<Stretch>> stretches(base.size());
+  for (std::size_t g = 0; g < base.size(); ++g) {
+    const CaseSection generator = grid_sections[g].section("generator");
+    cells[g] = generator.required<std::vector<int>>("cells");
+    if (auto st = generator.optional_section("stretching")) {
+      for (const std::string axis : {"x", "y", "z"}) {
+        if (auto a = st->optional_section(axis)) {
+          if (a->has("growth_ratio"))
+            stretches[g].push_back(
+                {axis, "growth_ratio", a->required<double>("growth_ratio"), true});
+          if (a->has("first_cell_height")) {
+            stretches[g].push_back(
+                {axis, "first_cell_height", a->required<double>("first_cell_height"), false});
+          }
         }
       }
     }
   }
-  std::vector<ComponentGrid> out;
-  out.push_back(std::move(base.front()));
+  std::vector<std::vector<ComponentGrid>> out;
+  out.push_back(std::move(base));
   for (int k = 1; k < levels; ++k) {
-    std::ostringstream set;
-    set << "grids.0.generator.cells=[";
-    for (std::size_t d = 0; d < cells.size(); ++d) {
-      set << (d ? "," : "") << (cells[d] > 1 ? cells[d] << k : cells[d]);
-    }
-    set << "]";
-    std::vector<std::string> overrides = {set.str()};
-    for (const Stretch& st : stretches) {
-      std::ostringstream o;
-      o.precision(17);
-      const double factor = std::pow(2.0, k);
-      o << "grids.0.generator.stretching." << st.axis << "." << st.key << "="
-        << (st.is_ratio ? std::pow(st.value, 1.0 / factor) : st.value / factor);
-      overrides.push_back(o.str());
+    std::vector<std::string> overrides;
+    for (std::size_t g = 0; g < cells.size(); ++g) {
+      std::ostringstream set;
+      set << "grids." << g << ".generator.cells=[";
+      for (std::size_t d = 0; d < cells[g].size(); ++d)
+        set << (d ? "," : "") << (cells[g][d] > 1 ? cells[g][d] << k : cells[g][d]);
+      set << "]";
+      overrides.push_back(set.str());
+      for (const Stretch& st : stretches[g]) {
+        std::ostringstream o;
+        o.precision(17);
+        const double factor = std::pow(2.0, k);
+        o << "grids." << g << ".generator.stretching." << st.axis << "." << st.key << "="
+          << (st.is_ratio ? std::pow(st.value, 1.0 / factor) : st.value / factor);
+        overrides.push_back(o.str());
+      }
     }
     const CaseDocument refined = CaseDocument::parse(doc.dump(), root.file(), overrides);
-    const CaseSection r = refined.root();
-    std::vector<ComponentGrid> grids = read_component_grids(r);
-    out.push_back(std::move(grids.front()));
+    out.push_back(read_component_grids(refined.root()));
   }
   return out;
 }
@@ -196,8 +208,9 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       throw InputError("--restart: the case has no flow section, so there is nothing to restart");
     if (mode != Mode::mesh && flow && flow->verification &&
         flow->verification->type == "manufactured-solution") {
-      summary["flow"] = run_manufactured_solution(
-          refined_levels(doc, root, grids, flow->verification->levels), *flow, comm, log);
+      summary["flow"] =
+          run_manufactured_solution(refined_levels(doc, root, grids, flow->verification->levels),
+                                    *flow, assembly_options, comm, log);
       summary["solver"] = "SIMPLE";
     } else if (mode != Mode::mesh && flow && flow->verification &&
                flow->verification->type == "taylor-green") {

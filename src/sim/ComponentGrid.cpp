@@ -113,6 +113,23 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
           if (bc.has("velocity"))
             spec.velocity = bc.required<Vec3>("velocity");
         }
+        if (spec.type == "inlet") {
+          if (auto profile = bc.optional_section("profile")) {
+            profile->choice("type", {"parabolic"});
+            const Vec3 from = profile->required<Vec3>("from");
+            const Vec3 to = profile->required<Vec3>("to");
+            if (!((to - from).norm() > 0)) {
+              throw InputError(profile->where("to") + ": " + profile->path() +
+                               ".to: must differ from 'from' (the profile's span)");
+            }
+            if (!spec.velocity) {
+              throw InputError(profile->where() + ": " + profile->path() +
+                               ": a profile needs the inlet's peak 'velocity'");
+            }
+            profile->finish();
+            spec.parabolic_span = std::array<Vec3, 2>{from, to};
+          }
+        }
         if (spec.type == "outlet" || spec.type == "opening" || spec.type == "far-field") {
           if (bc.has("pressure"))
             spec.pressure = bc.required<double>("pressure");

@@ -3,6 +3,7 @@
 // reference frame, its placement (rigid transform), its body surface and the
 // boundary type of each patch.
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct PatchSpec {
   std::string type;
   std::optional<Vec3> velocity;
   std::optional<Real> pressure;
+  /// Inlet `profile: {type: parabolic, from, to}`: the velocity is the peak
+  /// of u = velocity·4s(1 − s), s ∈ [0, 1] the face centre's position along
+  /// the segment from → to (a channel's width).
+  std::optional<std::array<Vec3, 2>> parabolic_span;
 };
 
 /// One grid of a case.

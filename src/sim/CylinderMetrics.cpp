@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "sim/FieldSampling.hpp"
 
@@ -37,6 +38,31 @@ Real recirculation_length(const PimpleSolver& solver, const CylinderReference& r
     previous_u = u;
   }
   return 0.0;
+}
+
+Real wall_pressure_near(const PimpleSolver& solver, Index patch, const Vec3& x,
+                        const Communicator& comm) {
+  const FvGeometry& g = solver.geometry();
+  const Patch& p = g.patches[patch];
+  double best = std::numeric_limits<double>::max();
+  Real value = 0;
+  for (Index f = p.first_face; f < p.first_face + p.n_faces; ++f) {
+    if (g.owner[f] >= g.n_owned_cells)
+      continue;
+    const double d = (g.face_centre[f] - x).squaredNorm();
+    if (d < best) {
+      best = d;
+      value = solver.state().pressure.boundary[g.boundary_index(f)];
+    }
+  }
+  struct {
+    double distance;
+    int rank;
+  } mine{best, comm.rank()}, winner{};
+  MPI_Allreduce(&mine, &winner, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm.raw());
+  double v = value;
+  MPI_Bcast(&v, 1, MPI_DOUBLE, winner.rank, comm.raw());
+  return v;
 }
 
 bool shedding_statistics(const std::vector<Real>& time, const std::vector<Real>& cd,

@@ -29,6 +29,11 @@ void cylinder_force_coefficients(const PimpleSolver& solver, Index patch,
 Real recirculation_length(const PimpleSolver& solver, const CylinderReference& ref,
                           const Communicator& comm);
 
+/// Kinematic pressure on the face of wall patch `patch` nearest to x (every
+/// rank gets the value of the rank holding that face). Collective.
+Real wall_pressure_near(const PimpleSolver& solver, Index patch, const Vec3& x,
+                        const Communicator& comm);
+
 /// Mean drag, lift amplitude (half the peak-to-peak) and Strouhal number
 /// f·D/U from the upward zero crossings of the lift over the samples with
 /// t ≥ t_start. Fails (returns false) with fewer than two full periods.

@@ -2,6 +2,7 @@
 // Point values of the flow solution for comparisons with published data: the
 // nearest owned cell's linear reconstruction φ_c + ∇φ_c·(x − x_c), taken from
 // whichever rank holds the nearest cell, so every rank gets the same number.
+// On overset grids the nearest field cell (never a hole or receptor).
 
 #include <array>
 #include <vector>

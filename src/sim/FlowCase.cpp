@@ -144,6 +144,15 @@ FlowCase read_flow_case(const CaseSection& root) {
       spec.span = v->required<double>("span", Range::positive());
       spec.wall_patch = v->optional<std::string>("wall", "wall");
       spec.analysis_start = v->optional<double>("analysis_start", 0.0, Range::non_negative());
+      if (v->has("pressure_probes")) {
+        const auto xs = v->required<std::vector<double>>("pressure_probes");
+        if (xs.size() != 6) {
+          throw InputError(v->where("pressure_probes") + ": " + v->path() +
+                           ".pressure_probes: expected two points [x0, y0, z0, x1, y1, z1], got " +
+                           std::to_string(xs.size()) + " numbers");
+        }
+        spec.pressure_probes = {Vec3(xs[0], xs[1], xs[2]), Vec3(xs[3], xs[4], xs[5])};
+      }
     } else if (spec.type == "taylor-green") {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (c.pimple.steady) {

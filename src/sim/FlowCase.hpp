@@ -23,6 +23,9 @@ struct VerificationSpec {
   Real diameter = 1.0, speed = 1.0, span = 1.0;
   std::string wall_patch = "wall";
   Real analysis_start = 0.0;
+  /// cylinder: Δp = p(probe 0) − p(probe 1), each the wall pressure of the
+  /// wall face nearest the probe (Schäfer & Turek's front and rear points).
+  std::vector<Vec3> pressure_probes;
 };
 
 /// A Lamb–Oseen vortex about an axis parallel to z added to the initial

@@ -275,6 +275,14 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       static_cast<double>(pressure_iterations) / std::max(1, std::min(step, flow.steps));
   const double cells = static_cast<double>(comm.sum(std::int64_t{local.topology.n_owned_cells}));
   j["us_per_cell_per_outer_iteration"] = outer_total > 0 ? 1e6 * wall / (cells * outer_total) : 0.0;
+  if (cylinder && flow.verification->pressure_probes.size() == 2) {
+    const auto& probes = flow.verification->pressure_probes;
+    j["delta_p"] =
+        flow.fluid.density * (wall_pressure_near(solver, cylinder_patch, probes[0], comm) -
+                              wall_pressure_near(solver, cylinder_patch, probes[1], comm));
+    log.info("cylinder: pressure difference between the probes " +
+             fixed(j.at("delta_p").number(), 5) + " Pa");
+  }
   if (cylinder && flow.pimple.steady) {
     j["cd"] = history_cd.back();
     j["cl"] = history_cl.back();

@@ -60,6 +60,14 @@ GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& f
     std::unique_ptr<FlowBoundary> bc;
     if (override_boundary)
       bc = override_boundary(m_local, static_cast<Index>(p));
+    if (!bc && grid.patches[p].parabolic_span) {
+      const Vec3 peak = *grid.patches[p].velocity;
+      const auto [a, b] = *grid.patches[p].parabolic_span;
+      bc = make_prescribed_velocity_boundary(m_local, static_cast<Index>(p), [=](const Vec3& x) {
+        const Real s = std::clamp((x - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+        return Vec3(4.0 * s * (1.0 - s) * peak);
+      });
+    }
     if (!bc) {
       const PatchSpec& spec = grid.patches[p];
       std::optional<Real> kinematic_pressure;

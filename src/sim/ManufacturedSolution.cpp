@@ -2,10 +2,13 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "sim/CaseAssembly.hpp"
 #include "sim/GridFlow.hpp"
+#include "sim/OversetSystem.hpp"
 
 namespace oversea {
 namespace {
@@ -43,21 +46,34 @@ Vec3 mms_body_force(const Vec3& x, Real nu) {
   return convection + 2 * pi * pi * nu * u + grad_p;
 }
 
-Json run_manufactured_solution(const std::vector<ComponentGrid>& levels, const FlowCase& flow,
+Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& levels,
+                               const FlowCase& flow, const AssemblyOptions& assembly,
                                const Communicator& comm, Log& log) {
   if (levels.size() < 3)
     throw InputError("a manufactured-solution study needs at least 3 grids");
   const Real nu = flow.fluid.kinematic_viscosity;
   std::vector<LevelErrors> errors;
-  for (const ComponentGrid& grid : levels) {
-    // Every patch that is not `empty` gets the exact velocity.
+  for (const std::vector<ComponentGrid>& level : levels) {
+    // Several grids are solved as one composite mesh with receptor rows.
+    std::unique_ptr<CaseAssembly> connectivity;
+    std::optional<CompositeGrid> composite;
+    if (needs_assembly(level)) {
+      connectivity = assemble_case(level, assembly, log);
+      composite = combine_grids(level);
+    }
+    const ComponentGrid& grid = composite ? composite->grid : level.front();
+    // Every patch that is not `empty` or `overset` gets the exact velocity.
     BoundaryOverride override_boundary = [&grid](const LocalMesh& mesh,
                                                  Index p) -> std::unique_ptr<FlowBoundary> {
-      if (grid.patches[p].type == "empty")
+      if (grid.patches[p].type == "empty" || grid.patches[p].type == "overset")
         return nullptr;
       return make_prescribed_velocity_boundary(mesh, p, mms_velocity);
     };
-    GridFlow gf(grid, flow, comm, log, override_boundary);
+    LocalMesh part = partition_grid(grid, comm);
+    OversetRows rows;
+    if (composite)
+      rows = overset_rows(connectivity->connectivity, composite->cell_offset, part);
+    GridFlow gf(grid, std::move(part), flow, comm, log, override_boundary, std::move(rows));
     PimpleSolver& solver = gf.solver();
     solver.set_body_force([nu](const Vec3& x) { return mms_body_force(x, nu); });
     LevelErrors e;
@@ -73,8 +89,14 @@ Json run_manufactured_solution(const std::vector<ComponentGrid>& levels, const F
     // Errors at cell centroids; the pressure level is free (all walls), so
     // both fields are compared with their volume-weighted means removed.
     const FvGeometry& g = solver.geometry();
+    const OversetRows& overset = solver.overset();
+    auto counted = [&overset](Index c) {
+      return overset.role.empty() || overset.role[c] != OversetRole::hole;
+    };
     Real volume = 0, p_mean = 0, exact_mean = 0;
     for (Index c = 0; c < g.n_owned_cells; ++c) {
+      if (!counted(c))
+        continue;
       volume += g.volume[c];
       p_mean += g.volume[c] * solver.state().pressure.cells[c];
       exact_mean += g.volume[c] * mms_pressure(g.cell_centre[c]);
@@ -84,6 +106,8 @@ Json run_manufactured_solution(const std::vector<ComponentGrid>& levels, const F
     exact_mean = comm.sum(exact_mean) / volume;
     Real u2 = 0, p2 = 0, u_inf = 0, p_inf = 0;
     for (Index c = 0; c < g.n_owned_cells; ++c) {
+      if (!counted(c))
+        continue;
       const Vec3 du = solver.velocity(c) - mms_velocity(g.cell_centre[c]);
       const Real dp = (solver.state().pressure.cells[c] - p_mean) -
                       (mms_pressure(g.cell_centre[c]) - exact_mean);
@@ -92,7 +116,7 @@ Json run_manufactured_solution(const std::vector<ComponentGrid>& levels, const F
       u_inf = std::max(u_inf, du.norm());
       p_inf = std::max(p_inf, std::abs(dp));
     }
-    e.cells = comm.sum(std::int64_t{g.n_owned_cells});
+    e.cells = comm.sum(std::int64_t{g.n_owned_cells});  // holes included
     e.u_l2 = std::sqrt(comm.sum(u2) / volume);
     e.p_l2 = std::sqrt(comm.sum(p2) / volume);
     e.u_linf = comm.max(u_inf);

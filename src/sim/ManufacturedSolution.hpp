@@ -9,6 +9,7 @@
 
 #include <vector>
 
+#include "assembly/AssemblyOptions.hpp"
 #include "core/Communicator.hpp"
 #include "core/Json.hpp"
 #include "core/Log.hpp"
@@ -24,10 +25,13 @@ Real mms_pressure(const Vec3& x);
 /// Body force per unit mass that makes it a steady solution for viscosity ν.
 Vec3 mms_body_force(const Vec3& x, Real nu);
 
-/// Solves on each grid (coarse to fine, each twice as fine in x and y) and
-/// returns errors per level and the observed orders (summary.json keys
-/// observed_order_u_l2, _u_linf, _p_l2, _p_linf). Collective.
-Json run_manufactured_solution(const std::vector<ComponentGrid>& levels, const FlowCase& flow,
+/// Solves on each level's grids (coarse to fine, each twice as fine in x and
+/// y; several grids of a level are assembled and solved overset) and returns
+/// errors per level and the observed orders (summary.json keys
+/// observed_order_u_l2, _u_linf, _p_l2, _p_linf). Errors are taken over
+/// field and receptor cells. Collective.
+Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& levels,
+                               const FlowCase& flow, const AssemblyOptions& assembly,
                                const Communicator& comm, Log& log);
 
 }  // namespace oversea

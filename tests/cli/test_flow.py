@@ -30,6 +30,18 @@ class ManufacturedSolutionTest(unittest.TestCase):
     def test_stretched(self):
         self.check_orders("verification/mms-steady-stretched.yaml")
 
+    def test_skewed(self):
+        self.check_orders("verification/mms-steady-skewed.yaml")
+
+    def test_overset_curvilinear_patch(self):
+        # Issue 4's thresholds for velocity on overlapping grids: >= 1.8 in L2,
+        # >= 1.5 in Linf (background 8^2 to 32^2, patch 6^2 to 24^2).
+        flow = run_case("verification/mms-overset.yaml", "grids.background.generator.cells=[8,8,1]",
+                        "grids.patch.generator.cells=[6,6,1]")["flow"]
+        self.assertTrue(flow["all_levels_converged"], flow)
+        self.assertGreaterEqual(flow["observed_order_u_l2"], 1.8, flow)
+        self.assertGreaterEqual(flow["observed_order_u_linf"], 1.5, flow)
+
 
 class CavityTest(unittest.TestCase):
     def test_re100_coarse_converges_and_matches_ghia(self):
@@ -162,6 +174,33 @@ class FailureTest(unittest.TestCase):
         self.assertEqual(ran.returncode, 2, ran.stderr)
         self.assertRegex(ran.stderr, re.escape(str(case)) + r":\d+:\d+: solver.pressure.extra_options: not used by PETSc")
         self.assertIn("strong_treshold", ran.stderr)
+
+
+class CaseKeyErrorsTest(unittest.TestCase):
+    """The flow keys added with the cylinder and overset cases reject bad values at their line."""
+
+    def check_error(self, case, override, *expected):
+        from test_cli import SOURCE, run
+        r = run("check", SOURCE / "cases" / case, "--set", override)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        for e in expected:
+            self.assertIn(e, r.stderr)
+
+    def test_pressure_probes_need_two_points(self):
+        self.check_error("verification/schaefer-turek-2d1.yaml", "verification.pressure_probes=[0.15,0.2,0.0]",
+                         "verification.pressure_probes: expected two points", "got 3 numbers")
+
+    def test_parabolic_profile_needs_a_span(self):
+        self.check_error("verification/schaefer-turek-2d1.yaml",
+                         "grids.channel.patches.x_min.profile.to=[0.0,0.0,0.0]",
+                         "profile.to: must differ from 'from'")
+
+    def test_initial_vortex_needs_a_positive_core(self):
+        self.check_error("verification/cylinder-re100.yaml", "flow.initial_vortex.core_radius=0",
+                         "flow.initial_vortex.core_radius")
+
+    def test_velocity_limit_must_be_positive(self):
+        self.check_error("verification/cavity-re100.yaml", "solver.velocity_limit=-1", "solver.velocity_limit")
 
 
 if __name__ == "__main__":

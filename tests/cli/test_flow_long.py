@@ -16,6 +16,13 @@ class ManufacturedSolutionFullTest(unittest.TestCase):
                 self.assertGreaterEqual(flow[key], 1.8, f"{case}: {key} = {flow[key]}")
 
 
+    def test_overset_orders_on_32_64_128(self):
+        flow = run_case("verification/mms-overset.yaml")["flow"]
+        self.assertTrue(flow["all_levels_converged"], flow)
+        self.assertGreaterEqual(flow["observed_order_u_l2"], 1.8, flow)
+        self.assertGreaterEqual(flow["observed_order_u_linf"], 1.5, flow)
+
+
 class TaylorGreenFullTest(unittest.TestCase):
     def test_order_in_time_on_64(self):
         flow = run_case("verification/taylor-green.yaml")["flow"]

@@ -1,0 +1,59 @@
+# Schaefer & Turek (1996) benchmark 2D-1: steady flow at Re = Umean D / nu = 20
+# past a cylinder (D = 0.1 m, centre (0.2, 0.2)) in a 2.2 x 0.41 m channel
+# with a parabolic inflow of peak 0.3 m/s (Umean 0.2 m/s), no-slip walls and
+# a zero-pressure outlet. A wall-resolved O-grid (to r = 0.12 m) is overset on
+# a uniform channel background; implicit hole cutting gives each region to
+# the finer grid. Reference intervals (../shared/reference/schaefer_turek.json):
+# cD 5.57-5.59, cL 0.0104-0.0110, dp = p(0.15, 0.2) - p(0.25, 0.2)
+# 0.1172-0.1176 Pa (rho = 1); John & Matthies (2001): 5.5795, 0.010619, 0.11752.
+# Fast version: --set time.steps=50
+# summary.json: flow.cd, flow.cl, flow.delta_p, flow.recirculation_length
+name: schaefer-turek-2d1
+description: Schaefer-Turek 2D-1, Re 20, cylinder O-grid over a channel background
+grids:
+  - name: channel
+    generator:
+      type: cartesian-box
+      min: [0.0, 0.0, -0.005]
+      max: [2.2, 0.41, 0.005]
+      cells: [293, 55, 1]
+      two_d: true
+    patches:
+      x_min:
+        type: inlet
+        velocity: [0.3, 0.0, 0.0]
+        profile: {type: parabolic, from: [0.0, 0.0, 0.0], to: [0.0, 0.41, 0.0]}
+      x_max: {type: outlet, pressure: 0.0}
+      y_min: {type: wall}
+      y_max: {type: wall}
+  - name: cylinder
+    generator:
+      type: circle-o-grid
+      radius: 0.05
+      outer_radius: 0.12
+      n_around: 160
+      first_cell_height: 0.0005
+      growth_ratio: 1.08
+      thickness: 0.01
+    transform: {translation: [0.2, 0.2, 0.0]}
+    patches:
+      wall: {type: wall}
+      outer: {type: overset}
+flow:
+  kinematic_viscosity: 0.001
+  initial_velocity: [0.2, 0.0, 0.0]
+time:
+  mode: steady
+  steps: 6000
+  tolerance: 1.0e-7
+solver:
+  convection: linear-upwind
+  velocity_relaxation: 0.5
+  pressure_relaxation: 0.2
+verification:
+  type: cylinder
+  diameter: 0.1
+  speed: 0.2
+  span: 0.01
+  wall: cylinder/wall
+  pressure_probes: [0.15, 0.2, 0.0, 0.25, 0.2, 0.0]
