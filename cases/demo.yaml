@@ -1,45 +1,61 @@
 # The built-in demo (`oversea demo`): the most telling case this version can
-# run in a few minutes on 2 cores. Until the flow solver lands it meshes the
-# components of an overset configuration: a prolate-spheroid hull pitched by
-# 5 degrees and a sphere, each in its own body-fitted O-grid, over a stretched
-# Cartesian background, and writes them for ParaView with quality fields.
+# run in a few minutes on 2 cores. Vortex shedding behind a circular cylinder
+# at Re = 100 on two overset grids: a wall-resolved O-grid (D = 1 m, to
+# r = 1.8 m) over a Cartesian background of 0.2 m cells. Implicit hole
+# cutting, receptor rows in every linear system, BDF2 PIMPLE; the wake is
+# seeded with a small vortex so the shedding starts within a few periods.
+# Coarse on purpose (St and Cd a few per cent off the references 0.164 and
+# 1.33; cylinder-re100.yaml is the converged single-grid case).
+# Outputs: vtk/overset_flow.pvd (velocity, pressure, iblank; Threshold on
+# iblank to hide holes), history.csv, summary.json (flow.cd_mean,
+# flow.cl_amplitude, flow.strouhal, assembly), plots/forces.png.
 name: demo
-description: spheroid hull and sphere O-grids over a stretched background (meshing only)
+description: cylinder shedding at Re 100 on an overset O-grid and background
 grids:
   - name: background
     generator:
       type: cartesian-box
-      min: [-6.0, -3.0, -3.0]
-      max: [10.0, 3.0, 3.0]
-      cells: [64, 32, 32]
-      stretching:
-        y: {kind: both-ends, first_cell_height: 0.12}
+      min: [-8.0, -8.0, -0.05]
+      max: [20.0, 8.0, 0.05]
+      cells: [140, 80, 1]
+      two_d: true
     patches:
-      x_min: {type: inlet}
-      x_max: {type: outlet}
-  - name: hull
+      x_min: {type: far-field}
+      x_max: {type: far-field}
+      y_min: {type: far-field}
+      y_max: {type: far-field}
+  - name: cylinder
     generator:
-      type: body-of-revolution
-      profile: {type: spheroid, semi_axis_x: 2.0, semi_axis_r: 0.3}
-      n_axial: 64
-      n_around: 32
-      end_spacing: 0.01
-      outer_distance: 0.4
-      first_cell_height: 0.002
-      growth_ratio: 1.2
-    patches:
-      outer: {type: overset}
-    transform:
-      pitch_deg: 5.0
-  - name: sphere
-    generator:
-      type: sphere-o-grid
+      type: circle-o-grid
       radius: 0.5
-      outer_radius: 1.2
-      n_per_edge: 12
+      outer_radius: 1.8
+      n_around: 96
       first_cell_height: 0.005
-      growth_ratio: 1.2
+      growth_ratio: 1.1
+      thickness: 0.1
     patches:
+      wall: {type: wall}
       outer: {type: overset}
-    transform:
-      translation: [5.0, 0.0, 0.0]
+flow:
+  kinematic_viscosity: 0.01
+  free_stream: [1.0, 0.0, 0.0]
+  initial_velocity: [1.0, 0.0, 0.0]
+  initial_vortex: {centre: [1.5, 0.3, 0.0], circulation: 0.5, core_radius: 0.3}
+time:
+  mode: transient
+  scheme: bdf2
+  dt: 0.05
+  steps: 2400
+solver:
+  convection: linear-upwind
+  outer_iterations: 2
+  pressure_correctors: 2
+output:
+  interval: 100
+verification:
+  type: cylinder
+  diameter: 1.0
+  speed: 1.0
+  span: 0.1
+  wall: cylinder/wall
+  analysis_start: 70.0

@@ -7,15 +7,9 @@
 namespace oversea {
 
 bool needs_assembly(const std::vector<ComponentGrid>& grids) {
-  if (grids.size() > 1)
-    return true;
-  for (const ComponentGrid& g : grids) {
-    for (const PatchSpec& p : g.patches) {
-      if (p.type == "overset")
-        return true;
-    }
-  }
-  return false;
+  // A lone grid with overset patches has nothing to take values from: it is
+  // meshed as it is (a component shown on its own) and refused by the flow.
+  return grids.size() > 1;
 }
 
 AssemblyOptions read_assembly_options(const CaseSection& root) {

@@ -16,7 +16,7 @@
 
 namespace oversea {
 
-/// Whether the grids need assembly: several grids, or any `overset` patch.
+/// Whether the grids need assembly: more than one grid.
 bool needs_assembly(const std::vector<ComponentGrid>& grids);
 
 /// The optional `assembly:` section (fringe_layers, max_orphans,

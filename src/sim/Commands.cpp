@@ -259,13 +259,20 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   if (mode == Mode::demo && comm.rank() == 0) {
     // Plots come from the post-processing scripts (Python, matplotlib + vtk);
     // a machine without them still gets the VTK files and the summary.
-    const std::string command = OVERSEA_PYTHON " \"" OVERSEA_POST_DIR "/plot_mesh_quality.py\" \"" +
-                                out.root().string() + "\"";
-    if (std::system(command.c_str()) != 0) {
-      log.warn("plotting failed (" + command + "); the VTK files and summary.json are complete");
-    } else {
-      log.info("plots written to " + (out.root() / "plots").string());
+    std::vector<std::string> scripts = {"plot_mesh_quality.py"};
+    if (std::filesystem::exists(out.root() / "history.csv"))
+      scripts.push_back("plot_history.py");
+    bool plotted = true;
+    for (const std::string& script : scripts) {
+      const std::string command = OVERSEA_PYTHON " \"" OVERSEA_POST_DIR "/" + script + "\" \"" +
+                                  out.root().string() + "\"";
+      if (std::system(command.c_str()) != 0) {
+        plotted = false;
+        log.warn("plotting failed (" + command + "); the VTK files and summary.json are complete");
+      }
     }
+    if (plotted)
+      log.info("plots written to " + (out.root() / "plots").string());
   }
   return 0;
 }

@@ -80,6 +80,16 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   const int vtk_interval = options.vtk_interval;
   if (grids.size() != 1 && !options.assembly)
     throw std::logic_error("run_flow: several grids without their overset assembly");
+  if (!options.assembly) {
+    for (std::size_t p = 0; p < grids.front().patches.size(); ++p) {
+      if (grids.front().patches[p].type == "overset") {
+        throw InputError("grid '" + grids.front().name + "', patch '" +
+                         grids.front().topology.patches[p].name +
+                         "': type overset takes its values from another grid, and the case has "
+                         "only this one (add a background grid, or give the patch a flow type)");
+      }
+    }
+  }
   // An overset case is solved on the grids joined into one mesh, coupled by
   // the receptor rows.
   std::optional<CompositeGrid> composite;

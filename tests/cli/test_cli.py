@@ -226,7 +226,14 @@ class CliTest(unittest.TestCase):
         self.assertEqual(s["status"], "ok")
         self.assertGreater(s["cells_total"], 0)
         self.assertTrue((out / "vtk" / "grids.pvd").exists())
+        self.assertTrue((out / "vtk" / "overset_flow.pvd").exists())
         self.assertTrue((out / "plots" / "mesh_quality.png").stat().st_size > 10000)
+        self.assertTrue((out / "plots" / "forces.png").stat().st_size > 10000)
+        # The demo is the overset cylinder: it must shed (its coarse grids put
+        # St within a few per cent of 0.164; the accuracy checks are elsewhere).
+        self.assertEqual(s["assembly"]["orphans"], 0)
+        self.assertGreaterEqual(s["flow"]["shedding_periods"], 5)
+        self.assertTrue(0.14 < s["flow"]["strouhal"] < 0.19, s["flow"]["strouhal"])
 
 
 if __name__ == "__main__":
