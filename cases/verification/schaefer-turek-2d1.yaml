@@ -5,7 +5,13 @@
 # a uniform channel background; implicit hole cutting gives each region to
 # the finer grid. Reference intervals (../shared/reference/schaefer_turek.json):
 # cD 5.57-5.59, cL 0.0104-0.0110, dp = p(0.15, 0.2) - p(0.25, 0.2)
-# 0.1172-0.1176 Pa (rho = 1); John & Matthies (2001): 5.5795, 0.010619, 0.11752.
+# 0.1172-0.1176 Pa (rho = 1), La (wake length from x = 0.25) 0.0842-0.0852 m,
+# i.e. recirculation_length 0.842-0.852 D; John & Matthies (2001): 5.5795,
+# 0.010619, 0.11752.
+# Measured (2026-12-13, converged to 1e-7 in 1748 iterations): cD 5.550,
+# cL 0.01053, dp 0.11637: cL inside, cD 0.4 % and dp 0.7 % under the
+# intervals; the background's 0.0075 m cells (13 per D) just beyond the
+# O-grid's r = 0.12 m are the likely cause (not refined yet).
 # Fast version: --set time.steps=50
 # summary.json: flow.cd, flow.cl, flow.delta_p, flow.recirculation_length
 name: schaefer-turek-2d1
@@ -56,4 +62,5 @@ verification:
   speed: 0.2
   span: 0.01
   wall: cylinder/wall
+  centre: [0.2, 0.2, 0.0]
   pressure_probes: [0.15, 0.2, 0.0, 0.25, 0.2, 0.0]

@@ -264,8 +264,8 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       scripts.push_back("plot_history.py");
     bool plotted = true;
     for (const std::string& script : scripts) {
-      const std::string command = OVERSEA_PYTHON " \"" OVERSEA_POST_DIR "/" + script + "\" \"" +
-                                  out.root().string() + "\"";
+      const std::string command =
+          OVERSEA_PYTHON " \"" OVERSEA_POST_DIR "/" + script + "\" \"" + out.root().string() + "\"";
       if (std::system(command.c_str()) != 0) {
         plotted = false;
         log.warn("plotting failed (" + command + "); the VTK files and summary.json are complete");

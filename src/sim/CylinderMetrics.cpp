@@ -26,7 +26,7 @@ Real recirculation_length(const PimpleSolver& solver, const CylinderReference& r
   Real previous_x = r, previous_u = 0;
   bool reversed = false;
   for (Real x = r + step; x < r + 20 * ref.diameter; x += step) {
-    const Real u = sample(Vec3(x, 0.0, 0.0)).x();
+    const Real u = sample(ref.centre + Vec3(x, 0.0, 0.0)).x();
     if (u < 0)
       reversed = true;
     if (reversed && u >= 0) {

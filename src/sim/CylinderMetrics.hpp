@@ -1,6 +1,6 @@
 #pragma once
-// Figures of merit of flow past a circular cylinder (axis z, centre at the
-// origin, free stream along +x): force coefficients, the steady wake's
+// Figures of merit of flow past a circular cylinder (axis z, free stream
+// along +x): force coefficients, the steady wake's
 // recirculation length, and for periodic shedding the mean drag, lift
 // amplitude and Strouhal number from the force history.
 
@@ -13,10 +13,11 @@ namespace oversea {
 
 /// Reference quantities of the coefficients.
 struct CylinderReference {
-  Real diameter = 1.0;  ///< D [m]
-  Real speed = 1.0;     ///< U [m/s]
-  Real span = 1.0;      ///< length of the cylinder in the grid [m]
-  Real density = 1.0;   ///< ρ [kg/m³]
+  Real diameter = 1.0;         ///< D [m]
+  Real speed = 1.0;            ///< U [m/s]
+  Real span = 1.0;             ///< length of the cylinder in the grid [m]
+  Real density = 1.0;          ///< ρ [kg/m³]
+  Vec3 centre = Vec3::Zero();  ///< a point on the axis [m]
 };
 
 /// Drag and lift coefficients of wall patch `patch` now: F / (½ρU²D·span).
@@ -24,7 +25,8 @@ void cylinder_force_coefficients(const PimpleSolver& solver, Index patch,
                                  const CylinderReference& ref, Real& cd, Real& cl);
 
 /// Length of the steady recirculation bubble behind the cylinder over D: from
-/// the rear surface (x = D/2) to where u changes sign on the wake axis y = 0.
+/// the rear surface (x = x_c + D/2) to where u changes sign on the wake axis
+/// y = y_c.
 /// Returns 0 when there is no reversed flow. Collective.
 Real recirculation_length(const PimpleSolver& solver, const CylinderReference& ref,
                           const Communicator& comm);

@@ -144,6 +144,7 @@ FlowCase read_flow_case(const CaseSection& root) {
       spec.span = v->required<double>("span", Range::positive());
       spec.wall_patch = v->optional<std::string>("wall", "wall");
       spec.analysis_start = v->optional<double>("analysis_start", 0.0, Range::non_negative());
+      spec.centre = v->optional<Vec3>("centre", Vec3::Zero());
       if (v->has("pressure_probes")) {
         const auto xs = v->required<std::vector<double>>("pressure_probes");
         if (xs.size() != 6) {

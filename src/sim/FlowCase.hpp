@@ -26,6 +26,7 @@ struct VerificationSpec {
   /// cylinder: Δp = p(probe 0) − p(probe 1), each the wall pressure of the
   /// wall face nearest the probe (Schäfer & Turek's front and rear points).
   std::vector<Vec3> pressure_probes;
+  Vec3 centre = Vec3::Zero();  ///< cylinder: a point on its axis (wake-length search)
 };
 
 /// A Lamb–Oseen vortex about an axis parallel to z added to the initial

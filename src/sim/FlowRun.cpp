@@ -189,7 +189,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   Index cylinder_patch = -1;
   if (cylinder) {
     cylinder_ref = {flow.verification->diameter, flow.verification->speed, flow.verification->span,
-                    flow.fluid.density};
+                    flow.fluid.density, flow.verification->centre};
     cylinder_patch = local.topology.find_patch(flow.verification->wall_patch);
     if (cylinder_patch < 0) {
       throw InputError("verification.wall: grid '" + grid.name + "' has no patch '" +
