@@ -1,0 +1,49 @@
+#include "bodies/ActuatedCommand.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/Error.hpp"
+
+namespace oversea {
+
+ActuatedCommand::ActuatedCommand(const ActuatorOptions& actuator, const CommandSchedule& schedule,
+                                 Real start_time)
+    : m_start_time(start_time) {
+  require_input(std::isfinite(start_time), "actuated command: start time must be finite");
+  // The value in force just before the start: the last tag before it, or the
+  // schedule's initial value.
+  Real before = schedule.value_at(-std::numeric_limits<Real>::infinity());
+  for (const CommandTag& t : schedule.tags())
+    if (t.time < start_time)
+      before = t.value;
+  Actuator a(actuator, before, start_time);
+  m_times.push_back(start_time);
+  m_phases.push_back(a);
+  for (const CommandTag& t : schedule.tags()) {
+    if (t.time < start_time)
+      continue;
+    a.command(t.time, t.value);
+    m_times.push_back(t.time);
+    m_phases.push_back(a);
+  }
+}
+
+const Actuator& ActuatedCommand::at(Real time) const {
+  require_input(time >= m_start_time,
+                "actuated command: t = " + std::to_string(time) +
+                    " s is before the start at t = " + std::to_string(m_start_time) + " s");
+  const auto it = std::upper_bound(m_times.begin(), m_times.end(), time);
+  return m_phases[static_cast<std::size_t>(it - m_times.begin()) - 1];
+}
+
+Real ActuatedCommand::value(Real time) const {
+  return at(time).value(time);
+}
+
+Real ActuatedCommand::rate(Real time) const {
+  return at(time).rate(time);
+}
+
+}  // namespace oversea

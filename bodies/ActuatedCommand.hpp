@@ -1,0 +1,35 @@
+#pragma once
+// An actuator driven open loop by a command schedule (the seed's Table 5.1
+// runs): its response as a pure function of time.
+
+#include <vector>
+
+#include "bodies/Actuator.hpp"
+#include "bodies/CommandSchedule.hpp"
+
+namespace oversea {
+
+/// Response of an Actuator to every tag of a CommandSchedule from
+/// `start_time` on. The actuator starts at rest at the schedule's value just
+/// before `start_time`; each tag at or after it is a command issued at its
+/// time. Because the whole command history is known, the response can be
+/// evaluated at any time ≥ start_time in any order (Runge–Kutta stages,
+/// corrector iterates, a restarted step) with the same result.
+class ActuatedCommand {
+ public:
+  /// InputError from the actuator's options.
+  ActuatedCommand(const ActuatorOptions& actuator, const CommandSchedule& schedule,
+                  Real start_time = 0);
+  /// δ at `time` (InputError before start_time).
+  Real value(Real time) const;
+  /// dδ/dt at `time`.
+  Real rate(Real time) const;
+
+ private:
+  const Actuator& at(Real time) const;
+  Real m_start_time;
+  std::vector<Real> m_times;       // command times, ascending (first = start_time)
+  std::vector<Actuator> m_phases;  // the actuator just after each command
+};
+
+}  // namespace oversea
