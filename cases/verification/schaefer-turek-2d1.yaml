@@ -9,9 +9,12 @@
 # i.e. recirculation_length 0.842-0.852 D; John & Matthies (2001): 5.5795,
 # 0.010619, 0.11752.
 # Measured (2026-12-13, converged to 1e-7 in 1748 iterations): cD 5.550,
-# cL 0.01053, dp 0.11637: cL inside, cD 0.4 % and dp 0.7 % under the
-# intervals; the background's 0.0075 m cells (13 per D) just beyond the
-# O-grid's r = 0.12 m are the likely cause (not refined yet).
+# cL 0.01053, dp 0.11637, wake 0.0805 m: cL inside, cD 0.4 % and dp 0.7 %
+# under the intervals. Refined (background 440 x 82, O-grid 200 around to
+# r = 0.15 m, 43 480 cells, 3194 iterations): cD 5.538, cL 0.00945, dp
+# 0.11652, wake 0.0873 m. The drag deficit does not shrink with the grid, so
+# it is not (only) resolution; not found yet (suspects: the overset fringe,
+# 16 inverse-distance receptors on the fine grids, the outlet condition).
 # Fast version: --set time.steps=50
 # summary.json: flow.cd, flow.cl, flow.delta_p, flow.recirculation_length
 name: schaefer-turek-2d1
