@@ -616,8 +616,15 @@ void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_forc
   // The wall-normal velocity difference is taken at the foot of the normal
   // through the face centre, not at the (possibly offset) cell centre: on a
   // sheared wall cell the offset would add the tangential change of u.
+  // Forces are taken every step: the field gradients are computed only when
+  // some wall cell here is offset from its face normal at all.
+  bool offset_cells = false;
+  for (Index f = patch.first_face; f < patch.first_face + patch.n_faces && !offset_cells; ++f) {
+    const Vec3 n = g.area[f] / g.area_magnitude[f];
+    offset_cells = (g.delta[f] - g.delta[f].dot(n) * n).norm() > 1e-9 * g.delta[f].norm();
+  }
   std::array<std::vector<Vec3>, 3> grad;
-  for (int i = 0; i < 3; ++i)
+  for (int i = 0; i < 3 && offset_cells; ++i)
     grad[i] = gradient(g, m_state.velocity[i], m_options.gradient, m_ls);
   for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
     const Index o = g.owner[f];
@@ -628,8 +635,9 @@ void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_forc
     const Vec3 offset = g.delta[f] - g.delta[f].dot(n) * n;
     Vec3 du;
     for (int i = 0; i < 3; ++i) {
-      du[i] =
-          m_state.velocity[i].cells[o] + grad[i][o].dot(offset) - m_state.velocity[i].boundary[b];
+      du[i] = m_state.velocity[i].cells[o] - m_state.velocity[i].boundary[b];
+      if (offset_cells)
+        du[i] += grad[i][o].dot(offset);
     }
     du -= du.dot(n) * n;
     const Real dn = std::abs(g.delta[f].dot(n));
