@@ -121,7 +121,7 @@ class Assembler {
     resolve_coverage();
     OversetConnectivity out = interpolate();
     out.seconds = seconds_since(start);
-    check_orphans(out);
+    check_orphan_limit(out, m_options.max_orphans);
     return out;
   }
 
@@ -462,34 +462,37 @@ class Assembler {
     }
     return out;
   }
-
-  void check_orphans(const OversetConnectivity& out) const {
-    if (static_cast<Index>(out.orphans.size()) <= m_options.max_orphans)
-      return;
-    std::ostringstream m;
-    m << "overset assembly: " << out.orphans.size() << " orphan cells (receptors without a donor)"
-      << " exceed max_orphans (" << m_options.max_orphans << ")";
-    for (int g = 0; g < n_grids(); ++g) {
-      const GridStatistics& s = out.statistics[g];
-      if (s.n_orphan == 0)
-        continue;
-      m << "; grid '" << s.name << "': " << s.n_orphan << " orphans, first at";
-      int shown = 0;
-      for (const auto& o : out.orphans) {
-        if (o.cell.grid != g || shown == 3)
-          continue;
-        m << (shown ? ", " : " ") << "cell " << o.cell.cell << " (" << o.location.x() << ", "
-          << o.location.y() << ", " << o.location.z() << ")";
-        ++shown;
-      }
-    }
-    m << ". Enlarge the background or move the grid so every overset boundary lies inside "
-         "another grid";
-    throw InputError(m.str());
-  }
 };
 
 }  // namespace
+
+void check_orphan_limit(const OversetConnectivity& out, int max_orphans,
+                        const std::string& where_written) {
+  if (static_cast<Index>(out.orphans.size()) <= max_orphans)
+    return;
+  std::ostringstream m;
+  m << "overset assembly: " << out.orphans.size() << " orphan cells (receptors without a donor)"
+    << " exceed max_orphans (" << max_orphans << ")";
+  for (int g = 0; g < static_cast<int>(out.statistics.size()); ++g) {
+    const GridStatistics& s = out.statistics[g];
+    if (s.n_orphan == 0)
+      continue;
+    m << "; grid '" << s.name << "': " << s.n_orphan << " orphans, first at";
+    int shown = 0;
+    for (const auto& o : out.orphans) {
+      if (o.cell.grid != g || shown == 3)
+        continue;
+      m << (shown ? ", " : " ") << "cell " << o.cell.cell << " (" << o.location.x() << ", "
+        << o.location.y() << ", " << o.location.z() << ")";
+      ++shown;
+    }
+  }
+  if (!where_written.empty())
+    m << "; all of them are in " << where_written;
+  m << ". Enlarge the background or move the grid so every overset boundary lies inside "
+       "another grid, or give the grids more overlap where they meet";
+  throw InputError(m.str());
+}
 
 std::vector<int> OversetConnectivity::iblank_of(int grid) const {
   std::vector<int> out(status[grid].size());

@@ -6,7 +6,9 @@
 
 #include <vector>
 
+#include <string>
 #include "assembly/AssemblyOptions.hpp"
+
 #include "assembly/OversetConnectivity.hpp"
 #include "assembly/OversetGrid.hpp"
 
@@ -34,5 +36,12 @@ namespace oversea {
 OversetConnectivity assemble(const std::vector<OversetGrid>& grids,
                              const AssemblyOptions& options = {},
                              const OversetConnectivity* hints = nullptr);
+
+/// Throws InputError naming the grids, their orphan counts and first
+/// locations if `connectivity` has more than `max_orphans` orphans (what
+/// assemble() does with options.max_orphans); `where_written`, if not empty,
+/// is added to the message as the file that locates them all.
+void check_orphan_limit(const OversetConnectivity& connectivity, int max_orphans,
+                        const std::string& where_written = {});
 
 }  // namespace oversea

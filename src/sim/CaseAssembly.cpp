@@ -1,8 +1,10 @@
 #include "sim/CaseAssembly.hpp"
 
+#include <limits>
 #include <sstream>
 
 #include "assembly/Assemble.hpp"
+#include "sim/VtkWriter.hpp"
 
 namespace oversea {
 
@@ -24,7 +26,8 @@ AssemblyOptions read_assembly_options(const CaseSection& root) {
 }
 
 std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& grids,
-                                            const AssemblyOptions& options, Log& log) {
+                                            const AssemblyOptions& options, Log& log,
+                                            const std::filesystem::path& orphan_file) {
   auto a = std::make_unique<CaseAssembly>();
   for (const ComponentGrid& g : grids) {
     OversetGrid d = make_overset_grid(g.name, g.topology, g.geometry,
@@ -39,7 +42,9 @@ std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& gr
     }
     a->descriptors.push_back(std::move(d));
   }
-  a->connectivity = assemble(a->descriptors, options);
+  AssemblyOptions unlimited = options;
+  unlimited.max_orphans = std::numeric_limits<int>::max();
+  a->connectivity = assemble(a->descriptors, unlimited);
   for (const GridStatistics& s : a->connectivity.statistics) {
     std::ostringstream line;
     line << "assembly: grid '" << s.name << "': " << s.n_field << " field, " << s.n_receptor
@@ -54,6 +59,21 @@ std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& gr
   log.info("assembly: " + std::to_string(a->connectivity.n_receptors()) + " receptors, " +
            std::to_string(a->connectivity.orphans.size()) + " orphans in " +
            std::to_string(a->connectivity.seconds) + " s");
+  std::string where_written;
+  if (!a->connectivity.orphans.empty() && !orphan_file.empty()) {
+    std::vector<Vec3> centres;
+    std::vector<int> grid, cell;
+    for (const auto& o : a->connectivity.orphans) {
+      centres.push_back(o.location);
+      grid.push_back(o.cell.grid);
+      cell.push_back(static_cast<int>(o.cell.cell));
+    }
+    std::filesystem::create_directories(orphan_file.parent_path());
+    write_points_vtp(orphan_file, centres, {{"grid", grid}, {"cell", cell}});
+    where_written = orphan_file.string();
+    log.info("assembly: orphan cells written to " + where_written);
+  }
+  check_orphan_limit(a->connectivity, options.max_orphans, where_written);
   return a;
 }
 

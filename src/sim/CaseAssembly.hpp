@@ -3,6 +3,7 @@
 // options, the descriptors handed to assembly/, and the per-grid statistics
 // for the log and summary.json.
 
+#include <filesystem>
 #include <memory>
 #include <vector>
 
@@ -30,10 +31,14 @@ struct CaseAssembly {
   OversetConnectivity connectivity;
 };
 
-/// Assembles the grids as placed and logs each grid's counts. Throws
-/// InputError (orphans above the limit, names the grid and where).
+/// Assembles the grids as placed and logs each grid's counts. With
+/// `orphan_file`, any orphans are written there (a .vtp of their centres,
+/// with their grid and cell) before the limit is checked, so a run stopped
+/// by them shows where they are. Throws InputError (orphans above the
+/// limit, names the grid and where).
 std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& grids,
-                                            const AssemblyOptions& options, Log& log);
+                                            const AssemblyOptions& options, Log& log,
+                                            const std::filesystem::path& orphan_file = {});
 
 /// Per-grid statistics for summary.json.
 Json assembly_json(const CaseAssembly& assembly);

@@ -192,7 +192,9 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   try {
     std::unique_ptr<CaseAssembly> assembly;
     if (needs_assembly(grids)) {
-      assembly = assemble_case(grids, assembly_options, log);
+      assembly =
+          assemble_case(grids, assembly_options, log,
+                        header.write_vtk ? out.vtk() / "orphans.vtp" : std::filesystem::path{});
       summary["assembly"] = assembly_json(*assembly);
     }
     Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log, assembly.get());

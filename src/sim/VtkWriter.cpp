@@ -7,6 +7,7 @@
 #include <vtkErrorCode.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTypeInt64Array.h>
@@ -316,6 +317,37 @@ void write_surface_vtp(const std::filesystem::path& path, const SurfaceMesh& sur
   polydata->SetPoints(vtk_points);
   polydata->SetPolys(triangles);
 
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  configure_xml_writer(*writer);
+  writer->SetInputData(polydata);
+  write_with_vtk(*writer, path);
+}
+
+void write_points_vtp(const std::filesystem::path& path, const std::vector<Vec3>& points,
+                      const std::vector<std::pair<std::string, std::vector<int>>>& fields) {
+  const std::string where = "write_points_vtp('" + path.string() + "'): ";
+  vtkNew<vtkPoints> vtk_points;
+  vtk_points->SetDataTypeToDouble();
+  vtk_points->SetNumberOfPoints(static_cast<vtkIdType>(points.size()));
+  vtkNew<vtkCellArray> vertices;
+  for (std::size_t p = 0; p < points.size(); ++p) {
+    vtk_points->SetPoint(static_cast<vtkIdType>(p), points[p].data());
+    const vtkIdType id = static_cast<vtkIdType>(p);
+    vertices->InsertNextCell(1, &id);
+  }
+  vtkNew<vtkPolyData> polydata;
+  polydata->SetPoints(vtk_points);
+  polydata->SetVerts(vertices);
+  for (const auto& [name, values] : fields) {
+    if (values.size() != points.size())
+      throw std::invalid_argument(where + size_mismatch(name, values.size(), points.size()));
+    vtkNew<vtkIntArray> array;
+    array->SetName(name.c_str());
+    array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+    for (std::size_t k = 0; k < values.size(); ++k)
+      array->SetValue(static_cast<vtkIdType>(k), values[k]);
+    polydata->GetPointData()->AddArray(array);
+  }
   vtkNew<vtkXMLPolyDataWriter> writer;
   configure_xml_writer(*writer);
   writer->SetInputData(polydata);

@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/Types.hpp"
@@ -78,6 +79,13 @@ void write_grid_vtu(const std::filesystem::path& path, const MeshTopology& mesh,
 /// surface.points.size()).
 void write_surface_vtp(const std::filesystem::path& path, const SurfaceMesh& surface,
                        const std::vector<Vec3>& points);
+
+/// Writes points (e.g. the centres of orphan cells) as VTK polydata (.vtp)
+/// of vertices, with integer point fields (each the size of `points`),
+/// atomically. Throws std::invalid_argument if sizes disagree, InputError if
+/// the file cannot be written.
+void write_points_vtp(const std::filesystem::path& path, const std::vector<Vec3>& points,
+                      const std::vector<std::pair<std::string, std::vector<int>>>& fields);
 
 /// Writes the parallel index (.pvtu) of pieces written by write_grid_vtu with
 /// fields laid out as `field_layout` (names, kinds and order; values unused).

@@ -13,6 +13,7 @@
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkOutputWindow.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
@@ -375,6 +376,32 @@ TEST_F(VtkWriterTest, SurfaceRoundTrip) {
 
   surface.triangles.push_back({0, 1, 4});
   EXPECT_THROW(write_surface_vtp(path, surface, inertial), std::invalid_argument);
+}
+
+TEST_F(VtkWriterTest, PointsAreVerticesWithTheirIntegerFields) {
+  const std::vector<Vec3> points = {Vec3(1, 2, 3), Vec3(-4, 0.5, 6)};
+  const fs::path path = m_dir / "orphans.vtp";
+  write_points_vtp(path, points, {{"grid", {1, 0}}, {"cell", {17, 4}}});
+
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* polydata = reader->GetOutput();
+  EXPECT_EQ(vtk_messages(), "");
+  ASSERT_EQ(polydata->GetNumberOfPoints(), 2);
+  ASSERT_EQ(polydata->GetNumberOfVerts(), 2);
+  for (vtkIdType p = 0; p < 2; ++p) {
+    EXPECT_LT((point_of(polydata->GetPoints(), p) - points[p]).norm(), 1e-14);
+    EXPECT_EQ(polydata->GetCellType(p), VTK_VERTEX);
+  }
+  vtkDataArray* cell = polydata->GetPointData()->GetArray("cell");
+  ASSERT_NE(cell, nullptr);
+  EXPECT_EQ(cell->GetTuple1(0), 17);
+  EXPECT_EQ(cell->GetTuple1(1), 4);
+  ASSERT_NE(polydata->GetPointData()->GetArray("grid"), nullptr);
+  EXPECT_EQ(polydata->GetPointData()->GetArray("grid")->GetTuple1(0), 1);
+
+  EXPECT_THROW(write_points_vtp(path, points, {{"grid", {1}}}), std::invalid_argument);
 }
 
 TEST_F(VtkWriterTest, PvtuOfTwoPiecesReadsAsOneGrid) {
