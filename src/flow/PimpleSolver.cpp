@@ -148,6 +148,7 @@ void PimpleSolver::initialise(const std::function<Vec3(const Vec3&)>& velocity,
   m_steps_taken = 0;
   m_time = 0;
   m_state.time = 0;
+  m_closure_source = 0;
 }
 
 namespace {
@@ -169,7 +170,7 @@ void read_field(BinaryReader& in, ScalarField& phi, const std::string& name) {
 }  // namespace
 
 void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
-  out.tag("pimple-state-v1");
+  out.tag("pimple-state-v2");
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_cells()));
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_faces()));
   out.value(static_cast<std::int64_t>(m_steps_taken));
@@ -185,10 +186,11 @@ void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
   }
   out.vector(m_old_flux);
   out.vector(m_old_old_flux);
+  out.value(m_closure_source);
 }
 
 void PimpleSolver::read_checkpoint(BinaryReader& in) {
-  in.expect_tag("pimple-state-v1");
+  in.expect_tag("pimple-state-v2");
   const auto cells = in.value<std::int64_t>();
   const auto faces = in.value<std::int64_t>();
   if (cells != m_mesh.topology.n_cells() || faces != m_mesh.topology.n_faces()) {
@@ -216,6 +218,7 @@ void PimpleSolver::read_checkpoint(BinaryReader& in) {
   m_old_old_flux.resize(m_state.flux.size());
   in.vector_into(m_old_flux, "face flux (previous step)");
   in.vector_into(m_old_old_flux, "face flux (step before)");
+  m_closure_source = in.value<Real>();
 }
 
 Vec3 PimpleSolver::velocity(Index c) const {
@@ -245,6 +248,12 @@ std::vector<Vec3> PimpleSolver::pressure_gradient() {
   std::vector<Vec3> grad =
       gradient(m_geometry, m_state.pressure, m_options.gradient, m_pressure_ls);
   exchange(grad);
+  // A receptor's own stencil reaches holes and the overset boundary's
+  // closure values; its donors' gradients are those of the solved field.
+  if (!m_overset.role.empty()) {
+    interpolate_receptors(m_overset, grad);
+    exchange(grad);
+  }
   // Where the velocity fixes the flux the pressure condition is only a
   // zero-gradient closure of the pressure equation: its face value for forces
   // and Green–Gauss is the second-order extrapolation p_P + ∇p_P·d instead.
@@ -393,6 +402,14 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
         if (m_options.consistent)
           h_by_a[i][c] -= (r_a_simple[c] - r_a[c]) * grad_p[c][i];
       }
+      // A receptor's velocity is interpolated, not solved: its H/A is the one
+      // that gives that velocity back under the cell correction
+      // u = H/A − r_A ∇p. Its own momentum row, which the interpolation row
+      // replaced, would otherwise put that row's residual into the fringe
+      // faces' Rhie–Chow fluxes: mass made or lost between the grids (a
+      // body's hole swallowed 1.7 % of the flux through the fringe at Re 40).
+      for (const Index c : m_overset.receptors)
+        h_by_a[i][c] = m_state.velocity[i].cells[c] + r_a[c] * grad_p[c][i];
       exchange(h_by_a[i]);
     }
     for (Index f = 0; f < g.n_internal_faces; ++f) {
@@ -474,6 +491,9 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       for (Index f = g.n_internal_faces; f < g.n_faces; ++f)
         pm.source[g.owner[f]] -= flux_star[f];
       impose_overset(p.cells, pm);
+      const bool closed_overset = m_needs_reference && !m_overset.role.empty();
+      if (closed_overset)
+        add_closure_source(pm);
       if (m_needs_reference && m_reference_cell >= 0) {
         // Fix the pressure level near zero at the reference cell (OpenFOAM's
         // setReference with p_ref = 0: the source term p_ref·a_P vanishes).
@@ -485,6 +505,8 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       const bool final = last_outer && corrector + 1 == m_options.pressure_correctors &&
                          nonorth == m_options.non_orthogonal_correctors;
       report.pressure_iterations += m_pressure_solver(pm, p.cells, final);
+      if (closed_overset)
+        report.pressure_iterations += spread_closure_defect(pm, p.cells, final);
       update_boundary_values(g, p);
       grad_p = pressure_gradient();
       // Conservative flux from the pressure solution: Σ_f φ_f = 0 per cell to
@@ -533,9 +555,68 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       imbalance += std::abs(net[c]);
   }
   report.continuity_error = m_comm.sum(imbalance) / (m_comm.sum(total) + 1e-300);
+  if (!m_overset.role.empty()) {
+    m_fringe_balance = fringe_mass_balance(m_comm, g, m_overset, m_state.flux);
+    for (const ZoneMassBalance& b : m_fringe_balance)
+      report.fringe_imbalance = std::max(report.fringe_imbalance, b.relative_imbalance());
+  }
 
   check_divergence();
   return report;
+}
+
+Real PimpleSolver::field_volume() const {
+  Real volume = 0;
+  for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
+    if (m_overset.is_field(c))
+      volume += m_geometry.volume[c];
+  }
+  return m_comm.sum(volume);
+}
+
+void PimpleSolver::add_closure_source(FaceMatrix& pm) const {
+  // The spread found so far, so that the equation's residual measures how
+  // far the pressure is from the compatible problem, not the defect itself.
+  const Real volume = field_volume();
+  for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
+    if (m_overset.is_field(c))
+      pm.source[c] -= m_closure_source * m_geometry.volume[c] / volume;
+  }
+}
+
+int PimpleSolver::spread_closure_defect(FaceMatrix& pm, std::vector<Real>& p, bool final) {
+  // With no pressure fixed anywhere, Σ continuity over the field cells must
+  // vanish for the pressure equation to have a solution. Overset, it does
+  // not quite: the interpolation between the grids conserves nothing. The
+  // reference cell (diagonal doubled) takes up the whole defect δ = a_P p_ref,
+  // a point source that spoils the solution around it and, at 64² and finer,
+  // dominates the error. By linearity, subtracting the solution for a
+  // source spread by volume over all field cells, scaled to cancel δ, gives
+  // the solution with the defect spread instead: p_ref = 0, and every field
+  // cell carries a share δ V_c / V of it.
+  const FvGeometry& g = m_geometry;
+  auto reference_defect = [&](const std::vector<Real>& x) {
+    const Real mine =
+        m_reference_cell >= 0 ? 0.5 * pm.diagonal[m_reference_cell] * x[m_reference_cell] : 0.0;
+    return m_comm.sum(mine);
+  };
+  const Real defect = reference_defect(p);
+  const Real volume = field_volume();
+  if (defect == 0 || volume <= 0)
+    return 0;
+  FaceMatrix spread = pm;
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    spread.source[c] = m_overset.is_field(c) ? g.volume[c] / volume : 0.0;
+  std::vector<Real> response(p.size(), 0.0);
+  const int iterations = m_pressure_solver(spread, response, final);
+  const Real unit = reference_defect(response);
+  if (unit == 0)
+    return iterations;
+  const Real k = defect / unit;
+  for (std::size_t c = 0; c < p.size(); ++c)
+    p[c] -= k * response[c];
+  m_closure_source += k;
+  return iterations;
 }
 
 void PimpleSolver::check_divergence() const {
@@ -628,6 +709,11 @@ void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_forc
     grad[i] = gradient(g, m_state.velocity[i], m_options.gradient, m_ls);
   for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
     const Index o = g.owner[f];
+    // A wall under another grid's region is that grid's to integrate: only
+    // faces of field cells count, so a surface covered by two grids (a hull
+    // under a sail grid) is counted once, and never from a hole's values.
+    if (!m_overset.is_field(o))
+      continue;
     const Index b = g.boundary_index(f);
     // S_f points out of the fluid, into the body: the pressure pushes along it.
     fp += m_state.pressure.boundary[b] * g.area[f];

@@ -18,6 +18,7 @@
 #include "core/Communicator.hpp"
 #include "flow/FlowBoundary.hpp"
 #include "flow/PimpleOptions.hpp"
+#include "fv/FringeBalance.hpp"
 #include "fv/OversetRows.hpp"
 #include "mesh/Partition.hpp"
 
@@ -41,6 +42,9 @@ struct OuterIterationReport {
   Real continuity_error = 0;    ///< Σ_cells |Σ_f φ_f| over Σ_faces |φ_f| (scale-free)
   int velocity_iterations = 0;  ///< linear iterations of the whole step
   int pressure_iterations = 0;  ///< linear iterations of the whole step
+  /// Overset: the largest net flux through one grid's fringe over the flux
+  /// through it (fv/FringeBalance.hpp); 0 for a single grid.
+  Real fringe_imbalance = 0;
 };
 
 /// The pressure–velocity solver of one grid.
@@ -65,6 +69,9 @@ class PimpleSolver {
   /// moves to a field cell.
   void set_overset(OversetRows rows);
   const OversetRows& overset() const { return m_overset; }
+  /// Each grid's fringe mass balance after the last outer iteration (empty
+  /// for a single grid).
+  const std::vector<ZoneMassBalance>& fringe_balance() const { return m_fringe_balance; }
 
   /// A body-force source per unit mass, evaluated at cell centroids [m/s²].
   void set_body_force(std::function<Vec3(const Vec3&)> force) { m_body_force = std::move(force); }
@@ -86,7 +93,8 @@ class PimpleSolver {
   Vec3 velocity(Index cell) const;
 
   /// Pressure and viscous force on patch p, ρ·∫(−p n + ν ∂u/∂n) dA in the
-  /// mesh's axes, summed over ranks [N].
+  /// mesh's axes, summed over ranks [N]. Overset: faces of field cells only,
+  /// so a surface that two grids share is counted once.
   void patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const;
 
  private:
@@ -108,12 +116,20 @@ class PimpleSolver {
   Index m_reference_cell = -1;  // owned cell holding global id 0 of this grid, or −1
   std::function<Vec3(const Vec3&)> m_body_force;
   OversetRows m_overset;
+  std::vector<ZoneMassBalance> m_fringe_balance;
+  Real m_closure_source = 0;  // closed overset domains: the defect spread so far [m³/s]
 
   void update_boundaries();
   void impose_overset(const std::vector<Real>& x, FaceMatrix& m) const;
   /// Throws NumericalError on every rank when a value is not finite or a
   /// speed exceeds the limit, naming the field, the cell and where it is.
   void check_divergence() const;
+  /// Closed overset domains: re-solves so that the pressure equation's
+  /// compatibility defect is spread over the field cells instead of the
+  /// reference cell; returns the extra linear iterations.
+  int spread_closure_defect(FaceMatrix& pm, std::vector<Real>& p, bool final);
+  void add_closure_source(FaceMatrix& pm) const;
+  Real field_volume() const;
   void exchange(std::vector<Real>& cell_values) const;
   void exchange(std::vector<Vec3>& cell_vectors) const;
   std::vector<Vec3> pressure_gradient();

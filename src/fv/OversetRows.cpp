@@ -56,4 +56,13 @@ void interpolate_receptors(const OversetRows& rows, std::vector<Real>& x) {
   }
 }
 
+void interpolate_receptors(const OversetRows& rows, std::vector<Vec3>& x) {
+  for (std::size_t i = 0; i < rows.receptors.size(); ++i) {
+    Vec3 v = Vec3::Zero();
+    for (Index k = rows.donor_offsets[i]; k < rows.donor_offsets[i + 1]; ++k)
+      v += rows.weights[k] * x[rows.donors[k]];
+    x[rows.receptors[i]] = v;
+  }
+}
+
 }  // namespace oversea

@@ -26,6 +26,10 @@ struct OversetRows {
   std::vector<Index> donor_offsets{0};  ///< CSR over receptors
   std::vector<Index> donors;            ///< local cells (owned or ghost)
   std::vector<Real> weights;            ///< aligned with donors; Σ = 1 per receptor
+  /// Per local cell, the component grid it belongs to (0 … n_zones − 1):
+  /// each grid's field cells must balance their mass on their own.
+  std::vector<std::int32_t> zone;
+  std::int32_t n_zones = 1;
 
   bool empty() const { return receptors.empty() && role.empty(); }
   bool is_field(Index c) const { return role.empty() || role[c] == OversetRole::field; }
@@ -46,5 +50,8 @@ void impose_overset_rows(const OversetRows& rows, const std::vector<Real>& x_cur
 /// Sets every receptor value to its donors' interpolation (explicitly, for
 /// fields corrected outside a linear solve).
 void interpolate_receptors(const OversetRows& rows, std::vector<Real>& x);
+/// The same for a vector per cell (gradients: a receptor's own stencil
+/// reaches holes and boundary closures, its donors' does not).
+void interpolate_receptors(const OversetRows& rows, std::vector<Vec3>& x);
 
 }  // namespace oversea

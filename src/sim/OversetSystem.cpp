@@ -46,11 +46,14 @@ OversetRows overset_rows(const OversetConnectivity& connectivity,
   OversetRows rows;
   rows.role.assign(static_cast<std::size_t>(t.n_cells()), OversetRole::field);
   const std::size_t n_grids = connectivity.status.size();
+  rows.zone.assign(static_cast<std::size_t>(t.n_cells()), 0);
+  rows.n_zones = static_cast<std::int32_t>(n_grids);
   for (Index c = 0; c < t.n_cells(); ++c) {
     const GlobalIndex id = t.cell_global_ids[c];
     std::size_t g = 0;
     while (g + 1 < n_grids && id >= cell_offset[g + 1])
       ++g;
+    rows.zone[c] = static_cast<std::int32_t>(g);
     const CellStatus s = connectivity.status[g][static_cast<std::size_t>(id - cell_offset[g])];
     if (s == CellStatus::receptor)
       rows.role[c] = OversetRole::receptor;

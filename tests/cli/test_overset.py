@@ -3,6 +3,7 @@ summary.json, iblank in the VTK files, free-stream preservation across the
 receptor rows, and clear errors for orphans and for what is not there yet."""
 import json
 import pathlib
+import re
 import shutil
 import tempfile
 import unittest
@@ -65,6 +66,21 @@ class OversetTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("grid 'cylinder'", r.stderr)
         self.assertIn("orphans", r.stderr)
+        # All of them are written before the stop, at their cell centres.
+        orphans = self.tmp / "o" / "vtk" / "orphans.vtp"
+        self.assertIn(str(orphans), r.stderr)
+        count = int(re.search(r"(\d+) orphan cells", r.stderr).group(1))
+        import vtk
+        reader = vtk.vtkXMLPolyDataReader()
+        reader.SetFileName(str(orphans))
+        reader.Update()
+        data = reader.GetOutput()
+        self.assertEqual(data.GetNumberOfPoints(), count)
+        self.assertEqual(data.GetNumberOfVerts(), count)
+        grids = data.GetPointData().GetArray("grid")
+        self.assertEqual({int(grids.GetValue(k)) for k in range(count)}, {1})  # the O-grid
+        # The O-grid was moved to x = 15, the background's edge: they lie past it.
+        self.assertTrue(all(data.GetPoint(k)[0] > 15.0 for k in range(count)))
 
     def test_two_ranks_give_the_one_rank_answer(self):
         # The composite mesh is partitioned by position, so a receptor and its
@@ -91,6 +107,36 @@ class OversetTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("lies on another rank", r.stderr)
         self.assertIn("until donor halos arrive", r.stderr)
+
+    def test_a_wall_shared_by_two_grids_is_counted_once(self):
+        # Poiseuille channel whose bottom wall is also the bottom of a finer
+        # patch grid over a quarter of it. Summed over both grids, the bottom
+        # drag must be the single grid's. The split between the grids is
+        # stair-stepped at the background's cell size (one cell at each end
+        # of the patch is 1.25 % of the wall), hence 2 %; counting the shared
+        # quarter twice, or the background's hole values, would give +25 % or
+        # more.
+        case = SOURCE / "cases/verification/channel-wall-overset.yaml"
+        text = case.read_text()
+        single = self.tmp / "single.yaml"
+        start, end = text.index("  - name: patch"), text.index("\nflow:")
+        single.write_text(text[:start] + text[end + 1:])
+        drag = {}
+        for name, path in (("overset", case), ("single", single)):
+            out = self.tmp / name
+            r = run("run", path, "--out", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rows = (out / "history.csv").read_text().splitlines()
+            last = dict(zip(rows[0].split(","), map(float, rows[-1].split(","))))
+            # Patches are "<grid>/<patch>" on a composite grid, "<patch>" alone.
+            drag[name] = sum(v for k, v in last.items()
+                             if k.startswith("force_viscous_x_") and k.endswith("y_min"))
+            top = sum(v for k, v in last.items()
+                      if k.startswith("force_viscous_x_") and k.endswith("y_max"))
+        self.assertGreater(drag["single"], 0.0)
+        self.assertAlmostEqual(drag["overset"] / drag["single"], 1.0, delta=0.02)
+        # The top wall is on one grid only: the same in both runs.
+        self.assertAlmostEqual(top / drag["single"], 1.0, delta=0.01)
 
 
 if __name__ == "__main__":

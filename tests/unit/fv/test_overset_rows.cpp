@@ -69,6 +69,14 @@ TEST(OversetRows, InterpolationSetsReceptorsOnly) {
   EXPECT_DOUBLE_EQ(x[2], 30);
 }
 
+TEST(OversetRows, VectorInterpolationSetsReceptorsOnly) {
+  Chain c;
+  std::vector<Vec3> x = {Vec3(1, 2, 3), Vec3(9, 9, 9), Vec3(5, 5, 5), Vec3(-3, 6, 1)};
+  interpolate_receptors(c.rows, x);
+  EXPECT_TRUE(x[1].isApprox(0.25 * Vec3(-3, 6, 1) + 0.75 * Vec3(1, 2, 3)));
+  EXPECT_EQ(x[2], Vec3(5, 5, 5));
+}
+
 TEST(OversetRows, NoRowsLeaveTheMatrixAlone) {
   Chain c;
   const FaceMatrix before = c.m;
