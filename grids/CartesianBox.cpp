@@ -1,10 +1,15 @@
 #include "grids/CartesianBox.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <iomanip>
+#include <limits>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "core/Error.hpp"
@@ -13,6 +18,142 @@
 
 namespace oversea {
 namespace {
+
+// Length of n cells h·r, h·r², …, h·rⁿ [m], summed directly: exact enough for
+// r near 1, where the closed form cancels.
+Real side_length(Real h, Real r, Index n) {
+  Real sum = 0, c = h;
+  for (Index k = 0; k < n; ++k) {
+    c *= r;
+    sum += c;
+  }
+  return sum;
+}
+
+// The ratio r > 0 at which n ≥ 1 cells h·r, …, h·rⁿ fill `length` > 0, by
+// bisection (the length is increasing in r). Below 1 when n·h > length.
+Real side_ratio(Real length, Real h, Index n) {
+  // At r = (length/h)^(1/n) the last cell alone fills the length.
+  Real lo = 0, hi = std::max<Real>(1, std::pow(length / h, 1 / static_cast<Real>(n))) * (1 + 1e-12);
+  for (int it = 0; it < 200 && hi - lo > 4 * std::numeric_limits<Real>::epsilon() * hi; ++it) {
+    const Real mid = 0.5 * (lo + hi);
+    (side_length(h, mid, n) < length ? lo : hi) = mid;
+  }
+  const Real r = 0.5 * (lo + hi);
+  // A side that is exactly n core cells wide is uniform, not 1 ± round-off.
+  return std::abs(r - 1) < 1e-10 ? 1.0 : r;
+}
+
+// Node coordinates of `core` spacing (see CartesianBox.hpp), exactly lo, from,
+// to and hi at the ends of the sides and of the core.
+std::vector<Real> core_axis_nodes(const std::string& context, const std::string& axis, Real lo,
+                                  Real hi, Index n, const AxisStretching& spacing,
+                                  std::string& note) {
+  const Real from = spacing.from, to = spacing.to;
+  if (!(std::isfinite(from) && std::isfinite(to) && lo <= from && from < to && to <= hi)) {
+    std::ostringstream m;
+    m << context << "from (" << from << ") and to (" << to << ") must satisfy " << axis << "_min ("
+      << lo << ") <= from < to <= " << axis << "_max (" << hi << "): the core lies inside the box";
+    throw InputError(m.str());
+  }
+  const Index nc = spacing.core_cells;
+  if (nc < 1 || nc >= n) {
+    std::ostringstream m;
+    m << context << "core_cells (" << nc << ") must be at least 1 and fewer than the " << axis
+      << " cell count (" << n << "); the remaining cells stretch outside the core";
+    throw InputError(m.str());
+  }
+  const Real h = (to - from) / static_cast<Real>(nc);
+  const Real left = from - lo, right = hi - to;  // widths of the two sides [m]
+  const Index outer = n - nc;
+  const int n_sides = (left > 0 ? 1 : 0) + (right > 0 ? 1 : 0);
+  if (n_sides == 0) {
+    std::ostringstream m;
+    m << context << "from (" << from << ") and to (" << to << ") span the whole box, leaving no "
+      << "side for the " << outer << " cells outside core_cells; use kind: uniform";
+    throw InputError(m.str());
+  }
+  if (outer < n_sides) {
+    std::ostringstream m;
+    m << context << "core_cells (" << nc << ") leaves " << outer << " cell(s) of the " << n
+      << " for the " << n_sides << " sides outside [from, to]; each needs at least one";
+    throw InputError(m.str());
+  }
+
+  // Split the outer cells: n_left on the min side. The left ratio falls and the
+  // right one rises as n_left grows, so the first n_left whose left ratio no
+  // longer exceeds the right one is found by bisection, and it or its
+  // predecessor makes the two ratios the most nearly equal (in log r).
+  auto ratio = [&](Real width, Index cells) {
+    return cells > 0 ? side_ratio(width, h, cells) : 1.0;
+  };
+  Index n_left = left > 0 ? outer : 0;
+  if (n_sides == 2) {
+    Index a = 1, b = outer - 1;  // both sides keep at least one cell
+    while (a < b) {
+      const Index mid = a + (b - a) / 2;
+      if (ratio(left, mid) <= ratio(right, outer - mid))
+        b = mid;
+      else
+        a = mid + 1;
+    }
+    n_left = a;
+    auto mismatch = [&](Index k) {
+      return std::abs(std::log(ratio(left, k) / ratio(right, outer - k)));
+    };
+    if (n_left > 1 && mismatch(n_left - 1) < mismatch(n_left))
+      --n_left;
+  }
+  const Index n_right = outer - n_left;
+  const Real r_left = ratio(left, n_left), r_right = ratio(right, n_right);
+  const std::array<std::tuple<Real, Index, Real, std::string>, 2> sides = {
+      std::tuple{r_left, n_left, left, axis + "_min"},
+      std::tuple{r_right, n_right, right, axis + "_max"}};
+  for (const auto& [r, cells, width, face] : sides) {
+    if (r < 1 || r > k_max_core_growth_ratio) {
+      std::ostringstream m;
+      m << context << "core_cells (" << nc << ") of " << h << " m and cells (" << n << ") leave "
+        << cells << " cell(s) for the " << width << " m toward " << face
+        << ", which need a growth ratio of " << r << ", outside [1, " << k_max_core_growth_ratio
+        << "]: "
+        << (r < 1 ? "the side would be finer than the core; use fewer cells or more core_cells"
+                  : "too abrupt; use more cells or fewer core_cells");
+      throw InputError(m.str());
+    }
+  }
+
+  // Nodes from lo to hi; the round-off of each side's sum goes into its
+  // outermost cell, so from, to and the box faces are hit exactly.
+  std::vector<Real> nodes(n + 1);
+  nodes[n_left] = from;
+  Real c = h, x = from;
+  for (Index k = n_left - 1; k >= 0; --k) {
+    c *= r_left;
+    x -= c;
+    nodes[k] = x;
+  }
+  nodes[0] = lo;
+  for (Index i = 1; i < nc; ++i)
+    nodes[n_left + i] = from + (to - from) * static_cast<Real>(i) / static_cast<Real>(nc);
+  nodes[n_left + nc] = to;
+  c = h;
+  x = to;
+  for (Index k = 1; k <= n_right; ++k) {
+    c *= r_right;
+    x += c;
+    nodes[n_left + nc + k] = x;
+  }
+  nodes[n] = hi;
+
+  std::ostringstream out;
+  out << std::setprecision(5) << "core of " << nc << " cells of " << h << " m over [" << from
+      << ", " << to << "] m; " << n_left << " cells to " << axis << "_min growing by " << r_left
+      << " (outermost " << (n_left > 0 ? nodes[1] - nodes[0] : 0.0) << " m), " << n_right << " to "
+      << axis << "_max growing by " << r_right << " (outermost "
+      << (n_right > 0 ? nodes[n] - nodes[n - 1] : 0.0) << " m)";
+  note = out.str();
+  return nodes;
+}
 
 // Node coordinates of one direction, exactly `lo` and `hi` at the ends.
 std::vector<Real> axis_nodes(const std::string& where, const std::string& axis, Real lo, Real hi,
@@ -29,6 +170,14 @@ std::vector<Real> axis_nodes(const std::string& where, const std::string& axis, 
     throw InputError(m.str());
   }
   const std::string context = where + axis + "_spacing: ";
+  if (spacing.kind == AxisSpacing::core) {
+    std::string core_note;
+    std::vector<Real> nodes = core_axis_nodes(context, axis, lo, hi, n, spacing, core_note);
+    std::ostringstream note;
+    note << axis << ": [" << lo << ", " << hi << "] m, " << n << " cells, " << core_note;
+    notes.push_back(note.str());
+    return nodes;
+  }
   const Real length = hi - lo;
   WallClustering layers;
   std::string kind;
@@ -44,6 +193,8 @@ std::vector<Real> axis_nodes(const std::string& where, const std::string& axis, 
     case AxisSpacing::both_ends:
       layers = both_ends_clustering(length, n, spacing.first_cell_height, context);
       kind = "clustered to both ends";
+      break;
+    case AxisSpacing::core:  // handled above
       break;
   }
   if (layers.thicknesses.empty())

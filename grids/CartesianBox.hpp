@@ -1,6 +1,29 @@
 #pragma once
 // Structured Cartesian background grid: a box of hexahedra, optionally stretched
 // per direction, or one cell thick for 2-D runs.
+//
+// Case keys (`generator: {type: cartesian-box, ...}`, read in GridGenerators.cpp):
+// `min`, `max` (corners [m]), `cells: [nx, ny, nz]`, `two_d`, `distortion`, and
+// per direction an optional `stretching: {x: {...}, y: {...}, z: {...}}` whose
+// `kind` is one of
+//   uniform    no further keys (the default);
+//   geometric  `growth_ratio`: h[i+1]/h[i] along +axis;
+//   both-ends  `first_cell_height` [m]: tanh clustering toward both faces;
+//   core       `from`, `to` [m], `core_cells`: a uniform core of `core_cells`
+//              cells over [from, to] (inside the box; from may be the min face
+//              and to the max face), and the other cells − core_cells cells
+//              outside it, each side growing geometrically from the core cell
+//              size h = (to − from)/core_cells toward its box face: the k-th
+//              cell out from the core is h·r^k, so the step from the core into
+//              the side is r as well. The cells are split between the two sides
+//              so their ratios r are as nearly equal as integer counts allow,
+//              and each r is solved so its side ends exactly on the box face.
+//              Input errors: a ratio below 1 (the sides would be finer than the
+//              core: fewer outer cells or more core cells) or above 1.3 (too
+//              abrupt: more outer cells), from/to outside the box or from ≥ to,
+//              core_cells ≥ cells, or no cell left for a side of nonzero width.
+//              Example, a wake core of 0.08 m cells in a 220-cell axis:
+//                stretching: {x: {kind: core, from: -2.5, to: 10.0, core_cells: 156}}
 
 #include <string>
 
@@ -14,6 +37,7 @@ enum class AxisSpacing {
   uniform,    ///< equal cells
   geometric,  ///< each cell `growth_ratio` times the previous one, along +axis
   both_ends,  ///< two-sided tanh clustering toward both faces of the box
+  core,       ///< uniform core over [from, to], geometric growth outside it
 };
 
 /// Spacing of one box direction.
@@ -24,7 +48,19 @@ struct AxisStretching {
   Real growth_ratio = 1.0;
   /// both_ends: size of the first and the last cell, at most extent/n [m].
   Real first_cell_height = 0.0;
+  /// core: the uniform core spans [from, to], within the box's extent [m].
+  Real from = 0.0;
+  Real to = 0.0;
+  /// core: cells in the uniform core, fewer than the direction's cell count;
+  /// the rest go to the two sides (see the file comment).
+  Index core_cells = 0;
 };
+
+/// Largest growth ratio `core` spacing accepts between neighbouring cells
+/// outside its core: beyond about 1.3 the truncation error of the stretched
+/// cells' second-order schemes dominates, and such a request is a typo in the
+/// cell counts more often than an intent [-].
+inline constexpr Real k_max_core_growth_ratio = 1.3;
 
 /// Options of make_cartesian_box. Extents in metres, in the grid's frame.
 struct CartesianBoxOptions {

@@ -14,13 +14,20 @@ namespace {
 
 AxisStretching read_stretching(const CaseSection& s) {
   AxisStretching a;
-  const std::string kind = s.choice("kind", {"uniform", "geometric", "both-ends"});
+  const std::string kind = s.choice("kind", {"uniform", "geometric", "both-ends", "core"});
   if (kind == "geometric") {
     a.kind = AxisSpacing::geometric;
     a.growth_ratio = s.required<double>("growth_ratio", Range::positive());
   } else if (kind == "both-ends") {
     a.kind = AxisSpacing::both_ends;
     a.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  } else if (kind == "core") {
+    // make_cartesian_box checks from/to against the box and core_cells
+    // against the direction's cell count.
+    a.kind = AxisSpacing::core;
+    a.from = s.required<double>("from");
+    a.to = s.required<double>("to");
+    a.core_cells = s.required<int>("core_cells", Range::at_least(1));
   }
   s.finish();
   return a;
