@@ -27,6 +27,7 @@ add_subdirectory(src/fv)
 add_subdirectory(src/flow)
 add_subdirectory(src/sim)
 add_subdirectory(src/app)
+add_subdirectory(bench)
 
 if(OVERSEA_TESTS)
   enable_testing()
