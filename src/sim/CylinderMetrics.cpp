@@ -67,7 +67,7 @@ Real wall_pressure_near(const PimpleSolver& solver, Index patch, const Vec3& x,
 
 bool shedding_statistics(const std::vector<Real>& time, const std::vector<Real>& cd,
                          const std::vector<Real>& cl, Real t_start, const CylinderReference& ref,
-                         SheddingStatistics& out) {
+                         SheddingStatistics& out, const std::vector<Real>& delta_p) {
   std::vector<Real> t, d, l;
   for (std::size_t k = 0; k < time.size(); ++k) {
     if (time[k] >= t_start) {
@@ -95,7 +95,7 @@ bool shedding_statistics(const std::vector<Real>& time, const std::vector<Real>&
   out.periods = static_cast<int>(crossings.size()) - 1;
   const Real period = (t1 - t0) / out.periods;
   out.strouhal = ref.diameter / (period * ref.speed);
-  Real sum_d = 0, sum_l2 = 0, weight = 0, lo = 1e300, hi = -1e300;
+  Real sum_d = 0, sum_l2 = 0, weight = 0, lo = 1e300, hi = -1e300, d_hi = -1e300;
   for (std::size_t k = 1; k < t.size(); ++k) {
     if (t[k] < t0 || t[k] > t1)
       continue;
@@ -105,10 +105,34 @@ bool shedding_statistics(const std::vector<Real>& time, const std::vector<Real>&
     weight += dt;
     lo = std::min(lo, l[k]);
     hi = std::max(hi, l[k]);
+    d_hi = std::max(d_hi, d[k]);
   }
   out.cd_mean = sum_d / weight;
   out.cl_rms = std::sqrt(sum_l2 / weight);
   out.cl_amplitude = 0.5 * (hi - lo);
+  out.cd_max = d_hi;
+  out.cl_max = hi;
+  if (delta_p.size() == time.size()) {
+    // The lift maximum of each whole period, latest first, until one is
+    // followed by half a period of samples.
+    const std::size_t first = time.size() - t.size();
+    for (std::size_t c = crossings.size() - 1; c > 0; --c) {
+      std::size_t peak = 0;
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        if (t[k] >= crossings[c - 1] && t[k] <= crossings[c] && (peak == 0 || l[k] > l[peak]))
+          peak = k;
+      }
+      const Real target = t[peak] + 0.5 * period;
+      if (peak == 0 || target > t.back())
+        continue;
+      std::size_t k = peak;
+      while (t[k + 1] < target)
+        ++k;
+      const Real s = (target - t[k]) / (t[k + 1] - t[k]);
+      out.delta_p_half_period = (1 - s) * delta_p[first + k] + s * delta_p[first + k + 1];
+      break;
+    }
+  }
   return true;
 }
 

@@ -36,15 +36,21 @@ Real recirculation_length(const PimpleSolver& solver, const CylinderReference& r
 Real wall_pressure_near(const PimpleSolver& solver, Index patch, const Vec3& x,
                         const Communicator& comm);
 
-/// Mean drag, lift amplitude (half the peak-to-peak) and Strouhal number
-/// f·D/U from the upward zero crossings of the lift over the samples with
-/// t ≥ t_start. Fails (returns false) with fewer than two full periods.
+/// Mean drag, lift amplitude (half the peak-to-peak), the largest drag and
+/// lift, and Strouhal number f·D/U from the upward zero crossings of the lift
+/// over the samples with t ≥ t_start, whole periods only. Fails (returns
+/// false) with fewer than two full periods.
 struct SheddingStatistics {
   Real cd_mean = 0, cl_amplitude = 0, cl_rms = 0, strouhal = 0;
+  Real cd_max = 0, cl_max = 0;
+  /// Schäfer & Turek's 2D-2 pressure difference: the probes' Δp half a
+  /// period after the last lift maximum whose half period was sampled
+  /// (only when a Δp history is given).
+  Real delta_p_half_period = 0;
   int periods = 0;
 };
 bool shedding_statistics(const std::vector<Real>& time, const std::vector<Real>& cd,
                          const std::vector<Real>& cl, Real t_start, const CylinderReference& ref,
-                         SheddingStatistics& out);
+                         SheddingStatistics& out, const std::vector<Real>& delta_p = {});
 
 }  // namespace oversea

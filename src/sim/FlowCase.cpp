@@ -128,7 +128,7 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder",
+    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
                                    "taylor-green", "uniform-flow"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
@@ -154,6 +154,11 @@ FlowCase read_flow_case(const CaseSection& root) {
         }
         spec.pressure_probes = {Vec3(xs[0], xs[1], xs[2]), Vec3(xs[3], xs[4], xs[5])};
       }
+    } else if (spec.type == "sphere") {
+      // Drag of a sphere in a stream along +x: C = F / (½ρU²·πD²/4).
+      spec.diameter = v->required<double>("diameter", Range::positive());
+      spec.speed = v->required<double>("speed", Range::positive());
+      spec.wall_patch = v->optional<std::string>("wall", "wall");
     } else if (spec.type == "taylor-green") {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (c.pimple.steady) {

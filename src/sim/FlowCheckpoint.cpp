@@ -10,7 +10,7 @@
 namespace oversea {
 namespace {
 
-constexpr int format_version = 1;
+constexpr int format_version = 2;  // 2: pressure-probe samples
 
 std::filesystem::path rank_file(const std::filesystem::path& dir, int rank) {
   return dir / ("flow_rank" + std::to_string(rank) + ".bin");
@@ -54,6 +54,7 @@ void write_flow_checkpoint(const std::filesystem::path& dir, const PimpleSolver&
   out.vector(progress.sample_time);
   out.vector(progress.sample_cd);
   out.vector(progress.sample_cl);
+  out.vector(progress.sample_delta_p);
   solver.write_checkpoint(out);
   out.tag("end");
   write_file_atomically(rank_file(dir, comm.rank()), out.bytes());
@@ -102,6 +103,7 @@ FlowRunProgress read_flow_checkpoint(const std::filesystem::path& run_dir, Pimpl
   p.sample_time = in.vector<Real>();
   p.sample_cd = in.vector<Real>();
   p.sample_cl = in.vector<Real>();
+  p.sample_delta_p = in.vector<Real>();
   try {
     solver.read_checkpoint(in);
   } catch (const InputError& e) {

@@ -25,6 +25,7 @@ struct FlowRunProgress {
   long long pressure_iterations = 0;
   std::string history_rows;                             ///< history.csv without its header line
   std::vector<Real> sample_time, sample_cd, sample_cl;  ///< cylinder cases
+  std::vector<Real> sample_delta_p;                     ///< cylinder cases with pressure probes
 };
 
 /// Writes `dir` (created if needed) atomically file by file. Collective.

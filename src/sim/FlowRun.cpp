@@ -8,6 +8,7 @@
 #include "core/Error.hpp"
 #include "flow/PimpleSolver.hpp"
 #include "mesh/Partition.hpp"
+#include "sim/BodyDrag.hpp"
 #include "sim/CylinderMetrics.hpp"
 #include "sim/FlowCheckpoint.hpp"
 #include "sim/GhiaComparison.hpp"
@@ -120,6 +121,20 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     if (grid.patches[p].type == "wall")
       wall_patches.push_back(static_cast<Index>(p));
   }
+  // A sphere case records its force coefficients every step, in history.csv.
+  const bool sphere = flow.verification && flow.verification->type == "sphere";
+  BodyReference sphere_ref;
+  Index sphere_patch = -1;
+  BodyForceCoefficients sphere_last;
+  if (sphere) {
+    sphere_ref =
+        sphere_reference(flow.verification->diameter, flow.verification->speed, flow.fluid.density);
+    sphere_patch = local.topology.find_patch(flow.verification->wall_patch);
+    if (sphere_patch < 0) {
+      throw InputError("verification.wall: grid '" + grid.name + "' has no patch '" +
+                       flow.verification->wall_patch + "'");
+    }
+  }
   std::ostringstream history_header;
   history_header
       << "step,time,residual_ux,residual_uy,residual_uz,residual_p,continuity_error,iterations_"
@@ -131,6 +146,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         history_header << ",force_" << part << "_" << axis << "_" << n;
     }
   }
+  if (sphere)
+    history_header << ",cd,cd_pressure,cd_viscous,cy,cz";
+  const bool overset = !solver.overset().role.empty();
+  if (overset)
+    history_header << ",fringe_imbalance";
   history_header << "\n";
 
   log.info("flow: " + std::string(flow.pimple.steady ? "steady SIMPLE" : "transient PIMPLE") +
@@ -143,7 +163,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   int outer_total = 0;
   long long pressure_iterations = 0;
   std::ostringstream history;
-  std::vector<Real> history_t, history_cd, history_cl;
+  std::vector<Real> history_t, history_cd, history_cl, history_dp;
   int first_step = 1;
   if (options.restart_from) {
     const FlowRunProgress p = read_flow_checkpoint(*options.restart_from, solver, comm);
@@ -160,6 +180,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     history_t = p.sample_time;
     history_cd = p.sample_cd;
     history_cl = p.sample_cl;
+    history_dp = p.sample_delta_p;
     log.info("restart from " + options.restart_from->string() + ": step " + std::to_string(p.step) +
              ", t " + fixed(time));
   }
@@ -173,6 +194,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     p.sample_time = history_t;
     p.sample_cd = history_cd;
     p.sample_cl = history_cl;
+    p.sample_delta_p = history_dp;
     return p;
   };
   auto checkpoint = [&](int completed) {
@@ -209,12 +231,28 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
               << last.velocity_residual[1] << ',' << last.velocity_residual[2] << ','
               << last.pressure_residual << ',' << last.continuity_error << ','
               << last.velocity_iterations << ',' << last.pressure_iterations;
+      Vec3 sphere_fp, sphere_fv;
+      bool sphere_forces = false;
       for (Index p : wall_patches) {
         Vec3 fp, fv;
         solver.patch_force(p, fp, fv);
         history << ',' << fp.x() << ',' << fp.y() << ',' << fp.z() << ',' << fv.x() << ',' << fv.y()
                 << ',' << fv.z();
+        if (p == sphere_patch) {
+          sphere_fp = fp;
+          sphere_fv = fv;
+          sphere_forces = true;
+        }
       }
+      if (sphere) {
+        if (!sphere_forces)  // a body patch of another type than wall
+          solver.patch_force(sphere_patch, sphere_fp, sphere_fv);
+        sphere_last = body_force_coefficients(sphere_fp, sphere_fv, sphere_ref);
+        history << ',' << sphere_last.cd << ',' << sphere_last.cd_pressure << ','
+                << sphere_last.cd_viscous << ',' << sphere_last.cy << ',' << sphere_last.cz;
+      }
+      if (overset)
+        history << ',' << last.fringe_imbalance;
       history << "\n";
       const Real worst = std::max({last.velocity_residual[0], last.velocity_residual[1],
                                    last.velocity_residual[2], last.pressure_residual});
@@ -223,8 +261,9 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                  fixed(last.velocity_residual[0], 3) + " v " + fixed(last.velocity_residual[1], 3) +
                  " w " + fixed(last.velocity_residual[2], 3) + " p " +
                  fixed(last.pressure_residual, 3) + ", continuity " +
-                 fixed(last.continuity_error, 3) + ", iterations u " +
-                 std::to_string(last.velocity_iterations) + " p " +
+                 fixed(last.continuity_error, 3) +
+                 (overset ? ", fringe " + fixed(last.fringe_imbalance, 3) : std::string()) +
+                 ", iterations u " + std::to_string(last.velocity_iterations) + " p " +
                  std::to_string(last.pressure_iterations));
       }
       pressure_iterations += last.pressure_iterations;
@@ -234,6 +273,12 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         history_t.push_back(time);
         history_cd.push_back(cd);
         history_cl.push_back(cl);
+        if (!flow.pimple.steady && flow.verification->pressure_probes.size() == 2) {
+          const auto& probes = flow.verification->pressure_probes;
+          history_dp.push_back(flow.fluid.density *
+                               (wall_pressure_near(solver, cylinder_patch, probes[0], comm) -
+                                wall_pressure_near(solver, cylinder_patch, probes[1], comm)));
+        }
       }
       if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
         write_fields(out.vtk(), grid.name, grid, local, solver.state(), solver.overset(), comm,
@@ -280,6 +325,23 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   j["final_residual_v"] = last.velocity_residual[1];
   j["final_residual_p"] = last.pressure_residual;
   j["final_continuity_error"] = last.continuity_error;
+  if (overset) {
+    // Net flux through each grid's fringe over the flux through it: mass the
+    // interpolation makes or loses between grids (fv/FringeBalance.hpp).
+    Json fringe = Json::array();
+    const std::vector<ZoneMassBalance>& zones = solver.fringe_balance();
+    for (std::size_t k = 0; k < zones.size(); ++k) {
+      const ZoneMassBalance& b = zones[k];
+      Json z = Json::object();
+      if (options.assembly && k < options.assembly->descriptors.size())
+        z["grid"] = options.assembly->descriptors[k].name;
+      z["net_flux"] = b.fringe_net;
+      z["flux_through"] = b.fringe_total;
+      z["relative"] = b.relative_imbalance();
+      fringe.push_back(z);
+    }
+    j["fringe_mass_balance"] = fringe;
+  }
   j["time_loop_wall_s"] = wall;
   j["pressure_iterations_per_step"] =
       static_cast<double>(pressure_iterations) / std::max(1, std::min(step, flow.steps));
@@ -302,12 +364,22 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   } else if (cylinder) {
     SheddingStatistics st;
     if (shedding_statistics(history_t, history_cd, history_cl, flow.verification->analysis_start,
-                            cylinder_ref, st)) {
+                            cylinder_ref, st, history_dp)) {
       j["cd_mean"] = st.cd_mean;
+      j["cd_max"] = st.cd_max;
       j["cl_amplitude"] = st.cl_amplitude;
+      j["cl_max"] = st.cl_max;
       j["cl_rms"] = st.cl_rms;
       j["strouhal"] = st.strouhal;
       j["shedding_periods"] = st.periods;
+      if (!history_dp.empty()) {
+        // Schäfer & Turek's periodic Δp: half a period after a lift maximum.
+        j["delta_p_final"] = j.at("delta_p").number();
+        j["delta_p"] = st.delta_p_half_period;
+        log.info("cylinder: Cd max " + fixed(st.cd_max, 4) + ", Cl max " + fixed(st.cl_max, 4) +
+                 ", pressure difference half a period after the lift maximum " +
+                 fixed(st.delta_p_half_period, 4) + " Pa");
+      }
       log.info("cylinder: mean Cd " + fixed(st.cd_mean, 4) + ", Cl amplitude " +
                fixed(st.cl_amplitude, 4) + ", St " + fixed(st.strouhal, 4) + " over " +
                std::to_string(st.periods) + " periods");
@@ -315,6 +387,26 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       log.warn("cylinder: fewer than two shedding periods after t = " +
                fixed(flow.verification->analysis_start) + "; no Strouhal number");
     }
+  }
+  if (sphere) {
+    // Steady: the last iterate; transient: the last step.
+    j["cd"] = sphere_last.cd;
+    j["cd_pressure"] = sphere_last.cd_pressure;
+    j["cd_viscous"] = sphere_last.cd_viscous;
+    j["cy"] = sphere_last.cy;
+    j["cz"] = sphere_last.cz;
+    const Real reynolds =
+        flow.verification->speed * flow.verification->diameter / flow.fluid.kinematic_viscosity;
+    j["reynolds"] = reynolds;
+    std::string reference;
+    if (const auto cd_ref = sphere_drag_correlation(reynolds)) {
+      j["cd_correlation"] = *cd_ref;
+      reference = " (Clift, Grace & Weber " + fixed(*cd_ref, 4) + ")";
+    }
+    log.info("sphere: Re " + fixed(reynolds, 5) + ", Cd " + fixed(sphere_last.cd, 4) +
+             " = pressure " + fixed(sphere_last.cd_pressure, 4) + " + viscous " +
+             fixed(sphere_last.cd_viscous, 4) + reference + ", lateral Cy " +
+             fixed(sphere_last.cy, 3) + " Cz " + fixed(sphere_last.cz, 3));
   }
   if (flow.verification && flow.verification->type == "uniform-flow") {
     // A uniform stream is an exact solution: every solved or interpolated cell
