@@ -11,8 +11,8 @@
 //   both-ends  `first_cell_height` [m]: tanh clustering toward both faces;
 //   core       `from`, `to` [m], `core_cells`: a uniform core of `core_cells`
 //              cells over [from, to] (inside the box; from may be the min face
-//              and to the max face), and the other cells − core_cells cells
-//              outside it, each side growing geometrically from the core cell
+//              and to the max face), and the remaining (cells − core_cells)
+//              cells outside it, each side growing geometrically from the core cell
 //              size h = (to − from)/core_cells toward its box face: the k-th
 //              cell out from the core is h·r^k, so the step from the core into
 //              the side is r as well. The cells are split between the two sides
@@ -48,8 +48,9 @@ struct AxisStretching {
   Real growth_ratio = 1.0;
   /// both_ends: size of the first and the last cell, at most extent/n [m].
   Real first_cell_height = 0.0;
-  /// core: the uniform core spans [from, to], within the box's extent [m].
+  /// core: start of the uniform core, at or above the box's min face [m].
   Real from = 0.0;
+  /// core: end of the uniform core, at or below the box's max face [m].
   Real to = 0.0;
   /// core: cells in the uniform core, fewer than the direction's cell count;
   /// the rest go to the two sides (see the file comment).
