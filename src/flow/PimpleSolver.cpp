@@ -148,7 +148,6 @@ void PimpleSolver::initialise(const std::function<Vec3(const Vec3&)>& velocity,
   m_steps_taken = 0;
   m_time = 0;
   m_state.time = 0;
-  m_closure_source = 0;
 }
 
 namespace {
@@ -170,7 +169,7 @@ void read_field(BinaryReader& in, ScalarField& phi, const std::string& name) {
 }  // namespace
 
 void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
-  out.tag("pimple-state-v2");
+  out.tag("pimple-state-v1");
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_cells()));
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_faces()));
   out.value(static_cast<std::int64_t>(m_steps_taken));
@@ -186,11 +185,10 @@ void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
   }
   out.vector(m_old_flux);
   out.vector(m_old_old_flux);
-  out.value(m_closure_source);
 }
 
 void PimpleSolver::read_checkpoint(BinaryReader& in) {
-  in.expect_tag("pimple-state-v2");
+  in.expect_tag("pimple-state-v1");
   const auto cells = in.value<std::int64_t>();
   const auto faces = in.value<std::int64_t>();
   if (cells != m_mesh.topology.n_cells() || faces != m_mesh.topology.n_faces()) {
@@ -218,7 +216,6 @@ void PimpleSolver::read_checkpoint(BinaryReader& in) {
   m_old_old_flux.resize(m_state.flux.size());
   in.vector_into(m_old_flux, "face flux (previous step)");
   in.vector_into(m_old_old_flux, "face flux (step before)");
-  m_closure_source = in.value<Real>();
 }
 
 Vec3 PimpleSolver::velocity(Index c) const {
@@ -491,9 +488,6 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       for (Index f = g.n_internal_faces; f < g.n_faces; ++f)
         pm.source[g.owner[f]] -= flux_star[f];
       impose_overset(p.cells, pm);
-      const bool closed_overset = m_needs_reference && !m_overset.role.empty();
-      if (closed_overset)
-        add_closure_source(pm);
       if (m_needs_reference && m_reference_cell >= 0) {
         // Fix the pressure level near zero at the reference cell (OpenFOAM's
         // setReference with p_ref = 0: the source term p_ref·a_P vanishes).
@@ -505,8 +499,6 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
       const bool final = last_outer && corrector + 1 == m_options.pressure_correctors &&
                          nonorth == m_options.non_orthogonal_correctors;
       report.pressure_iterations += m_pressure_solver(pm, p.cells, final);
-      if (closed_overset)
-        report.pressure_iterations += spread_closure_defect(pm, p.cells, final);
       update_boundary_values(g, p);
       grad_p = pressure_gradient();
       // Conservative flux from the pressure solution: Σ_f φ_f = 0 per cell to
@@ -563,60 +555,6 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
 
   check_divergence();
   return report;
-}
-
-Real PimpleSolver::field_volume() const {
-  Real volume = 0;
-  for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
-    if (m_overset.is_field(c))
-      volume += m_geometry.volume[c];
-  }
-  return m_comm.sum(volume);
-}
-
-void PimpleSolver::add_closure_source(FaceMatrix& pm) const {
-  // The spread found so far, so that the equation's residual measures how
-  // far the pressure is from the compatible problem, not the defect itself.
-  const Real volume = field_volume();
-  for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
-    if (m_overset.is_field(c))
-      pm.source[c] -= m_closure_source * m_geometry.volume[c] / volume;
-  }
-}
-
-int PimpleSolver::spread_closure_defect(FaceMatrix& pm, std::vector<Real>& p, bool final) {
-  // With no pressure fixed anywhere, Σ continuity over the field cells must
-  // vanish for the pressure equation to have a solution. Overset, it does
-  // not quite: the interpolation between the grids conserves nothing. The
-  // reference cell (diagonal doubled) takes up the whole defect δ = a_P p_ref,
-  // a point source that spoils the solution around it and, at 64² and finer,
-  // dominates the error. By linearity, subtracting the solution for a
-  // source spread by volume over all field cells, scaled to cancel δ, gives
-  // the solution with the defect spread instead: p_ref = 0, and every field
-  // cell carries a share δ V_c / V of it.
-  const FvGeometry& g = m_geometry;
-  auto reference_defect = [&](const std::vector<Real>& x) {
-    const Real mine =
-        m_reference_cell >= 0 ? 0.5 * pm.diagonal[m_reference_cell] * x[m_reference_cell] : 0.0;
-    return m_comm.sum(mine);
-  };
-  const Real defect = reference_defect(p);
-  const Real volume = field_volume();
-  if (defect == 0 || volume <= 0)
-    return 0;
-  FaceMatrix spread = pm;
-  for (Index c = 0; c < g.n_owned_cells; ++c)
-    spread.source[c] = m_overset.is_field(c) ? g.volume[c] / volume : 0.0;
-  std::vector<Real> response(p.size(), 0.0);
-  const int iterations = m_pressure_solver(spread, response, final);
-  const Real unit = reference_defect(response);
-  if (unit == 0)
-    return iterations;
-  const Real k = defect / unit;
-  for (std::size_t c = 0; c < p.size(); ++c)
-    p[c] -= k * response[c];
-  m_closure_source += k;
-  return iterations;
 }
 
 void PimpleSolver::check_divergence() const {

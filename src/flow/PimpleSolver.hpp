@@ -117,19 +117,12 @@ class PimpleSolver {
   std::function<Vec3(const Vec3&)> m_body_force;
   OversetRows m_overset;
   std::vector<ZoneMassBalance> m_fringe_balance;
-  Real m_closure_source = 0;  // closed overset domains: the defect spread so far [m³/s]
 
   void update_boundaries();
   void impose_overset(const std::vector<Real>& x, FaceMatrix& m) const;
   /// Throws NumericalError on every rank when a value is not finite or a
   /// speed exceeds the limit, naming the field, the cell and where it is.
   void check_divergence() const;
-  /// Closed overset domains: re-solves so that the pressure equation's
-  /// compatibility defect is spread over the field cells instead of the
-  /// reference cell; returns the extra linear iterations.
-  int spread_closure_defect(FaceMatrix& pm, std::vector<Real>& p, bool final);
-  void add_closure_source(FaceMatrix& pm) const;
-  Real field_volume() const;
   void exchange(std::vector<Real>& cell_values) const;
   void exchange(std::vector<Vec3>& cell_vectors) const;
   std::vector<Vec3> pressure_gradient();
