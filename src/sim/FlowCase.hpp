@@ -14,12 +14,14 @@ namespace oversea {
 
 /// A comparison against published data computed at the end of a run.
 struct VerificationSpec {
-  std::string type;  ///< ghia-cavity, manufactured-solution, cylinder, taylor-green, uniform-flow
-  int reynolds = 0;  ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
+  /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green, uniform-flow
+  std::string type;
+  int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
   int levels = 3;         ///< manufactured-solution: grids, each refined by 2
-  // cylinder: reference quantities, the wall patch, and for shedding the time
-  // from which the force history is analysed.
+  // cylinder and sphere: reference quantities (span: cylinder only) and the
+  // wall patch; cylinder: for shedding, the time from which the force history
+  // is analysed.
   Real diameter = 1.0, speed = 1.0, span = 1.0;
   std::string wall_patch = "wall";
   Real analysis_start = 0.0;

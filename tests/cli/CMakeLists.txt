@@ -33,6 +33,12 @@ add_test(NAME overset COMMAND ${OVERSEA_PYTHON} -m unittest -v test_overset
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(overset PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)
 
+# The Re = 100 sphere on overset grids at CI resolution: 3-D hole cutting and
+# the drag (the full resolution is in test_flow_long).
+add_test(NAME sphere-overset COMMAND ${OVERSEA_PYTHON} -m unittest -v test_sphere
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(sphere-overset PROPERTIES LABELS "verification" ENVIRONMENT "${cli_env}" TIMEOUT 600)
+
 # The flow solver against published data, at a resolution CI can afford, and
 # 1 vs 2 ranks. The full-resolution cases carry the label `long`.
 add_test(NAME flow-verification COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow
@@ -40,4 +46,4 @@ add_test(NAME flow-verification COMMAND ${OVERSEA_PYTHON} -m unittest -v test_fl
 set_tests_properties(flow-verification PROPERTIES LABELS "verification" ENVIRONMENT "${cli_env}" TIMEOUT 900)
 add_test(NAME flow-verification-long COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow_long
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
-set_tests_properties(flow-verification-long PROPERTIES LABELS "long" ENVIRONMENT "${cli_env}" TIMEOUT 7200)
+set_tests_properties(flow-verification-long PROPERTIES LABELS "long" ENVIRONMENT "${cli_env}" TIMEOUT 10800)

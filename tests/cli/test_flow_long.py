@@ -1,9 +1,15 @@
 """Full-resolution lid-driven cavities against Ghia et al. (1982): the issue's
 targets at 129² cells, |u − u_ref| and |v − v_ref| ≤ 0.01 at Re = 100 and ≤ 0.02
 at Re = 1000 (velocity over lid speed). Minutes each: ctest label `long`."""
+import json
+import pathlib
+import shutil
+import subprocess
+import tempfile
 import unittest
 
 from flow_cases import run_case
+from test_cli import OVERSEA, SOURCE
 
 
 class ManufacturedSolutionFullTest(unittest.TestCase):
@@ -44,6 +50,27 @@ class CylinderFullTest(unittest.TestCase):
         self.assertTrue(1.31 <= flow["cd_mean"] <= 1.35, flow["cd_mean"])
         self.assertTrue(0.32 <= flow["cl_amplitude"] <= 0.34, flow["cl_amplitude"])
         self.assertTrue(0.163 <= flow["strouhal"] <= 0.166, flow["strouhal"])
+
+
+class SphereFullTest(unittest.TestCase):
+    def test_re100_overset_drag_within_2_percent(self):
+        # Clift, Grace & Weber's Cd = 1.087 at Re = 100 (shared/reference/
+        # sphere_drag.json): the issue asks for 2 % with the far field >= 15 D
+        # away. Some 20-40 min on one core, longer than run()'s timeout.
+        out = pathlib.Path(tempfile.mkdtemp(prefix="oversea-sphere-"))
+        try:
+            r = subprocess.run([OVERSEA, "run", str(SOURCE / "cases/verification/sphere-re100-overset.yaml"),
+                                "--out", str(out)], capture_output=True, text=True, timeout=5400)
+            self.assertEqual(r.returncode, 0, f"{r.stdout[-3000:]}\n{r.stderr}")
+            summary = json.loads((out / "summary.json").read_text())
+        finally:
+            shutil.rmtree(out, ignore_errors=True)
+        flow = summary["flow"]
+        self.assertEqual(summary["assembly"]["orphans"], 0)
+        self.assertTrue(flow["converged"], flow)
+        self.assertLessEqual(abs(flow["cd"] - 1.087), 0.02 * 1.087, flow)
+        self.assertLess(abs(flow["cy"]), 1e-4, flow)
+        self.assertLess(abs(flow["cz"]), 1e-4, flow)
 
 
 class CavityFullTest(unittest.TestCase):
