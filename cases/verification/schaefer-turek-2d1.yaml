@@ -8,13 +8,13 @@
 # 0.1172-0.1176 Pa (rho = 1), La (wake length from x = 0.25) 0.0842-0.0852 m,
 # i.e. recirculation_length 0.842-0.852 D; John & Matthies (2001): 5.5795,
 # 0.010619, 0.11752.
-# Measured (2026-12-13, converged to 1e-7 in 1748 iterations): cD 5.550,
-# cL 0.01053, dp 0.11637, wake 0.0805 m: cL inside, cD 0.4 % and dp 0.7 %
-# under the intervals. Refined (background 440 x 82, O-grid 200 around to
-# r = 0.15 m, 43 480 cells, 3194 iterations): cD 5.538, cL 0.00945, dp
-# 0.11652, wake 0.0873 m. The drag deficit does not shrink with the grid, so
-# it is not (only) resolution; not found yet (suspects: the overset fringe,
-# 16 inverse-distance receptors on the fine grids, the outlet condition).
+# Measured (2026-12-13, converged to 1e-7 in 1740 iterations, with receptors'
+# H/A taken from their interpolated velocity): cD 5.584, dp 0.11746 Pa,
+# wake 0.08421 m, all three inside the intervals; cL 0.01026, 1.3 % under
+# 0.0104. Before that change (fringe fluxes from the receptors' own momentum
+# rows, which leaked 1.7 % of the fringe's flux): cD 5.550, cL 0.01053,
+# dp 0.11637, wake 0.0805 m, and refining the grids did not help (cD 5.538).
+# The background's fringe now balances to 1.5e-4 of its flux.
 # Fast version: --set time.steps=50
 # summary.json: flow.cd, flow.cl, flow.delta_p, flow.recirculation_length
 name: schaefer-turek-2d1
