@@ -350,6 +350,17 @@ def write_json(path: str | os.PathLike, data: dict) -> None:
     Path(path).write_text(json.dumps(data, indent=2, sort_keys=False) + "\n")
 
 
+def write_report(results_dir: str | os.PathLike, stem: str, data: dict, markdown: str) -> None:
+    """Writes ``<stem>.json`` and ``<stem>.md`` into results_dir, prints the
+    Markdown and says where both went: the common end of every benchmark."""
+    out = Path(results_dir)
+    write_json(out / f"{stem}.json", data)
+    (out / f"{stem}.md").write_text(markdown)
+    print()
+    print(markdown)
+    print(f"wrote {out / (stem + '.json')} and .md")
+
+
 # --------------------------------------------------------------------------
 # Command line
 # --------------------------------------------------------------------------

@@ -228,14 +228,7 @@ def main(argv=None) -> int:
     result["goals_met"] = {k: (result["summary"][k]["median"] or float("inf")) <= g
                            for k, g in GOALS.items()}
 
-    out = Path(a.results)
-    out.mkdir(parents=True, exist_ok=True)
-    md = report_markdown(result)
-    harness.write_json(out / f"assembly-{date}.json", result)
-    (out / f"assembly-{date}.md").write_text(md)
-    print()
-    print(md)
-    print(f"wrote {out / f'assembly-{date}.json'} and .md")
+    harness.write_report(a.results, f"assembly-{date}", result, report_markdown(result))
     return 0
 
 

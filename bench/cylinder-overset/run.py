@@ -481,14 +481,7 @@ def main(argv=None) -> int:
         print(f"error: {e}", file=sys.stderr)
         return 1
 
-    out = Path(a.results)
-    out.mkdir(parents=True, exist_ok=True)
-    md = report_markdown(result)
-    harness.write_json(out / f"cylinder-overset-{date}.json", result)
-    (out / f"cylinder-overset-{date}.md").write_text(md)
-    print()
-    print(md)
-    print(f"wrote {out / f'cylinder-overset-{date}.json'} and .md")
+    harness.write_report(a.results, f"cylinder-overset-{date}", result, report_markdown(result))
     return 0
 
 

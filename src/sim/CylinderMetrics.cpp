@@ -117,14 +117,15 @@ bool shedding_statistics(const std::vector<Real>& time, const std::vector<Real>&
     // followed by half a period of samples.
     const std::size_t first = time.size() - t.size();
     for (std::size_t c = crossings.size() - 1; c > 0; --c) {
-      std::size_t peak = 0;
+      const std::size_t none = t.size();
+      std::size_t peak = none;
       for (std::size_t k = 0; k < t.size(); ++k) {
-        if (t[k] >= crossings[c - 1] && t[k] <= crossings[c] && (peak == 0 || l[k] > l[peak]))
+        if (t[k] >= crossings[c - 1] && t[k] <= crossings[c] && (peak == none || l[k] > l[peak]))
           peak = k;
       }
-      const Real target = t[peak] + 0.5 * period;
-      if (peak == 0 || target > t.back())
+      if (peak == none || t[peak] + 0.5 * period > t.back())
         continue;
+      const Real target = t[peak] + 0.5 * period;
       std::size_t k = peak;
       while (t[k + 1] < target)
         ++k;
