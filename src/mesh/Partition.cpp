@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <set>
 #include <stdexcept>
+#include <string>
 
 namespace oversea {
 namespace {
@@ -51,7 +53,12 @@ std::vector<int> partition_rcb(const std::vector<Vec3>& cell_centres, int n_part
 }
 
 LocalMesh extract_local_mesh(const MeshTopology& g, const MeshGeometry& gg,
-                             const std::vector<int>& cell_rank, int rank) {
+                             const std::vector<int>& cell_rank, int rank,
+                             const std::vector<std::vector<Index>>& extra_ghosts) {
+  if (!extra_ghosts.empty() && rank >= static_cast<int>(extra_ghosts.size()))
+    throw std::invalid_argument("extract_local_mesh: extra ghost lists for " +
+                                std::to_string(extra_ghosts.size()) + " ranks, asked for rank " +
+                                std::to_string(rank));
   const Index n_global = g.n_cells();
   std::vector<Index> local_of(n_global, -1);
   std::vector<Index> owned;
@@ -70,6 +77,24 @@ LocalMesh extract_local_mesh(const MeshTopology& g, const MeshGeometry& gg,
   }
   std::sort(ghosts.begin(), ghosts.end());
   ghosts.erase(std::unique(ghosts.begin(), ghosts.end()), ghosts.end());
+  // Cells this rank needs beyond its face layer, after it, so that the face
+  // ghosts keep the numbering they have without extras.
+  if (!extra_ghosts.empty()) {
+    std::vector<char> is_ghost(static_cast<std::size_t>(n_global), 0);
+    for (const auto& [r, c] : ghosts)
+      is_ghost[c] = 1;
+    std::vector<std::pair<int, Index>> extra;
+    for (const Index c : extra_ghosts[rank]) {
+      if (c < 0 || c >= n_global)
+        throw std::invalid_argument("extract_local_mesh: extra ghost cell " + std::to_string(c) +
+                                    " outside 0.." + std::to_string(n_global - 1));
+      if (cell_rank[c] != rank && !is_ghost[c])
+        extra.emplace_back(cell_rank[c], c);
+    }
+    std::sort(extra.begin(), extra.end());
+    extra.erase(std::unique(extra.begin(), extra.end()), extra.end());
+    ghosts.insert(ghosts.end(), extra.begin(), extra.end());
+  }
 
   LocalMesh lm;
   MeshTopology& t = lm.topology;
@@ -172,6 +197,16 @@ LocalMesh extract_local_mesh(const MeshTopology& g, const MeshGeometry& gg,
       continue;
     send[lm.ghost_rank[ghost - t.n_owned_cells]].push_back(lf.owner);
   }
+  // Other ranks' extra ghosts that this rank owns; a rank may need ours
+  // without owning any cell next to ours.
+  for (int r = 0; r < static_cast<int>(extra_ghosts.size()); ++r) {
+    if (r == rank)
+      continue;
+    for (const Index c : extra_ghosts[r]) {
+      if (c >= 0 && c < n_global && cell_rank[c] == rank)
+        send[r].push_back(local_of[c]);
+    }
+  }
   for (auto& [r, cells] : send) {
     std::sort(cells.begin(), cells.end(),
               [&](Index a, Index b) { return t.cell_global_ids[a] < t.cell_global_ids[b]; });
@@ -181,9 +216,14 @@ LocalMesh extract_local_mesh(const MeshTopology& g, const MeshGeometry& gg,
     std::sort(cells.begin(), cells.end(),
               [&](Index a, Index b) { return t.cell_global_ids[a] < t.cell_global_ids[b]; });
   }
-  for (const auto& [r, cells] : recv) {
+  std::set<int> partners;
+  for (const auto& [r, cells] : recv)
+    partners.insert(r);
+  for (const auto& [r, cells] : send)
+    partners.insert(r);
+  for (const int r : partners) {
     lm.halo.ranks.push_back(r);
-    lm.halo.recv_cells.push_back(cells);
+    lm.halo.recv_cells.push_back(recv.count(r) ? recv[r] : std::vector<Index>{});
     lm.halo.send_cells.push_back(send.count(r) ? send[r] : std::vector<Index>{});
   }
   return lm;

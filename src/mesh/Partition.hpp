@@ -35,8 +35,14 @@ struct LocalMesh {
 std::vector<int> partition_rcb(const std::vector<Vec3>& cell_centres, int n_parts);
 
 /// Extracts the cells of `rank` (cell_rank[c] == rank) plus one layer of ghost
-/// cells from the global mesh and its geometry.
+/// cells from the global mesh and its geometry. `extra_ghosts[r]`, when
+/// given (one list per rank, global cells in any order, duplicates and the
+/// rank's own cells allowed), are further cells rank r must see although no
+/// face joins them to its cells: overset donors of its receptors. They join
+/// the ghosts after the face layer and travel in the same halo exchange;
+/// every rank passes the same lists, so senders and receivers agree.
 LocalMesh extract_local_mesh(const MeshTopology& global, const MeshGeometry& global_geometry,
-                             const std::vector<int>& cell_rank, int rank);
+                             const std::vector<int>& cell_rank, int rank,
+                             const std::vector<std::vector<Index>>& extra_ghosts = {});
 
 }  // namespace oversea

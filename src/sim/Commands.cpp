@@ -210,9 +210,9 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       throw InputError("--restart: the case has no flow section, so there is nothing to restart");
     if (mode != Mode::mesh && flow && flow->verification &&
         flow->verification->type == "manufactured-solution") {
-      summary["flow"] =
-          run_manufactured_solution(refined_levels(doc, root, grids, flow->verification->levels),
-                                    *flow, assembly_options, comm, log);
+      summary["flow"] = run_manufactured_solution(
+          refined_levels(doc, root, grids, flow->verification->levels), *flow, assembly_options,
+          comm, log, header.write_vtk ? out.vtk() : std::filesystem::path{});
       summary["solver"] = "SIMPLE";
     } else if (mode != Mode::mesh && flow && flow->verification &&
                flow->verification->type == "taylor-green") {

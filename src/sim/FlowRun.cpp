@@ -101,7 +101,9 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   ComponentGrid& grid = composite ? composite->grid : grids.front();
   // From here on the rank's part is all there is: the whole grid (as large
   // again as the part on one rank) is freed before the solver is built.
-  LocalMesh part = partition_grid(grid, comm);
+  LocalMesh part = composite ? partition_composite(*composite, options.assembly->connectivity,
+                                                   comm.size(), comm.rank())
+                             : partition_grid(grid, comm);
   OversetRows rows;
   if (composite) {
     rows = overset_rows(options.assembly->connectivity, composite->cell_offset, part);

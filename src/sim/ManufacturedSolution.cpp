@@ -9,6 +9,7 @@
 #include "sim/CaseAssembly.hpp"
 #include "sim/GridFlow.hpp"
 #include "sim/OversetSystem.hpp"
+#include "sim/VtkWriter.hpp"
 
 namespace oversea {
 namespace {
@@ -23,6 +24,41 @@ struct LevelErrors {
 
 Real order(Real coarse, Real fine) {
   return std::log(coarse / fine) / std::log(2.0);
+}
+
+// One level's errors per cell for ParaView: where the discretisation loses
+// order (a fringe, a boundary, a skewed patch) shows as a band of large error.
+void write_error_field(const std::filesystem::path& vtk_dir, int level, const GridFlow& gf,
+                       const std::vector<Vec3>& error_u, const std::vector<double>& error_p,
+                       const Communicator& comm) {
+  const MeshTopology& t = gf.local().topology;
+  const OversetRows& overset = gf.solver().overset();
+  CellFields fields(t.n_owned_cells);
+  fields.add_vector("error_velocity", error_u);
+  fields.add_scalar("error_pressure", error_p);
+  if (!overset.role.empty()) {
+    std::vector<int> iblank(t.n_owned_cells);
+    for (Index c = 0; c < t.n_owned_cells; ++c) {
+      iblank[c] = overset.role[c] == OversetRole::field      ? 1
+                  : overset.role[c] == OversetRole::receptor ? -1
+                                                             : 0;
+    }
+    fields.add_integer("iblank", std::move(iblank));
+  }
+  // The composite grid is placed already (identity transform).
+  const std::string stem = "mms_error_level" + std::to_string(level);
+  if (comm.size() == 1) {
+    write_grid_vtu(vtk_dir / (stem + ".vtu"), t, t.points, fields);
+    return;
+  }
+  write_grid_vtu(vtk_dir / (stem + "_rank" + std::to_string(comm.rank()) + ".vtu"), t, t.points,
+                 fields);
+  if (comm.rank() == 0) {
+    std::vector<std::string> pieces;
+    for (int r = 0; r < comm.size(); ++r)
+      pieces.push_back(stem + "_rank" + std::to_string(r) + ".vtu");
+    write_pvtu(vtk_dir / (stem + ".pvtu"), pieces, fields);
+  }
 }
 
 }  // namespace
@@ -48,7 +84,8 @@ Vec3 mms_body_force(const Vec3& x, Real nu) {
 
 Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& levels,
                                const FlowCase& flow, const AssemblyOptions& assembly,
-                               const Communicator& comm, Log& log) {
+                               const Communicator& comm, Log& log,
+                               const std::filesystem::path& vtk_dir) {
   if (levels.size() < 3)
     throw InputError("a manufactured-solution study needs at least 3 grids");
   const Real nu = flow.fluid.kinematic_viscosity;
@@ -69,7 +106,9 @@ Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& le
         return nullptr;
       return make_prescribed_velocity_boundary(mesh, p, mms_velocity);
     };
-    LocalMesh part = partition_grid(grid, comm);
+    LocalMesh part = composite ? partition_composite(*composite, connectivity->connectivity,
+                                                     comm.size(), comm.rank())
+                               : partition_grid(grid, comm);
     OversetRows rows;
     if (composite)
       rows = overset_rows(connectivity->connectivity, composite->cell_offset, part);
@@ -84,6 +123,14 @@ Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& le
       if (worst < flow.steady_tolerance) {
         e.converged = true;
         break;
+      }
+      // A level can take tens of thousands of iterations: show how it goes.
+      if (e.iterations % 1000 == 0) {
+        std::ostringstream progress;
+        progress << "manufactured solution on level " << errors.size() << ", iteration "
+                 << e.iterations << ": largest residual " << worst << " (tolerance "
+                 << flow.steady_tolerance << "), continuity " << r.continuity_error;
+        log.info(progress.str());
       }
     }
     // Errors at cell centroids; the pressure level is free (all walls), so
@@ -105,12 +152,16 @@ Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& le
     p_mean = comm.sum(p_mean) / volume;
     exact_mean = comm.sum(exact_mean) / volume;
     Real u2 = 0, p2 = 0, u_inf = 0, p_inf = 0;
+    std::vector<Vec3> error_u(g.n_owned_cells, Vec3::Zero());
+    std::vector<double> error_p(g.n_owned_cells, 0.0);
     for (Index c = 0; c < g.n_owned_cells; ++c) {
       if (!counted(c))
         continue;
       const Vec3 du = solver.velocity(c) - mms_velocity(g.cell_centre[c]);
       const Real dp = (solver.state().pressure.cells[c] - p_mean) -
                       (mms_pressure(g.cell_centre[c]) - exact_mean);
+      error_u[c] = du;
+      error_p[c] = dp;
       u2 += g.volume[c] * du.squaredNorm();
       p2 += g.volume[c] * dp * dp;
       u_inf = std::max(u_inf, du.norm());
@@ -127,6 +178,8 @@ Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& le
          << " iterations; |e_u| L2 " << e.u_l2 << " Linf " << e.u_linf << ", |e_p| L2 " << e.p_l2
          << " Linf " << e.p_linf;
     log.info(line.str());
+    if (!vtk_dir.empty())
+      write_error_field(vtk_dir, static_cast<int>(errors.size()), gf, error_u, error_p, comm);
     errors.push_back(e);
   }
   Json j = Json::object();

@@ -7,6 +7,7 @@
 // non-empty boundary; solved on the grid and on its refinements by 2, 4, …
 // and the observed order taken from the error norms.
 
+#include <filesystem>
 #include <vector>
 
 #include "assembly/AssemblyOptions.hpp"
@@ -29,9 +30,12 @@ Vec3 mms_body_force(const Vec3& x, Real nu);
 /// y; several grids of a level are assembled and solved overset) and returns
 /// errors per level and the observed orders (summary.json keys
 /// observed_order_u_l2, _u_linf, _p_l2, _p_linf). Errors are taken over
-/// field and receptor cells. Collective.
+/// field and receptor cells. Unless `vtk_dir` is empty, each level's errors
+/// per cell (error_velocity, error_pressure, iblank; holes 0) go to
+/// vtk_dir/mms_error_level<k>.vtu (or .pvtu), k = 0 the coarsest. Collective.
 Json run_manufactured_solution(const std::vector<std::vector<ComponentGrid>>& levels,
                                const FlowCase& flow, const AssemblyOptions& assembly,
-                               const Communicator& comm, Log& log);
+                               const Communicator& comm, Log& log,
+                               const std::filesystem::path& vtk_dir = {});
 
 }  // namespace oversea

@@ -1,5 +1,7 @@
 #include "sim/OversetSystem.hpp"
 
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include "core/Error.hpp"
@@ -30,6 +32,25 @@ CompositeGrid combine_grids(const std::vector<ComponentGrid>& grids) {
     out.grid.patches.insert(out.grid.patches.end(), g.patches.begin(), g.patches.end());
   out.cell_offset = std::move(combined.cell_offset);
   return out;
+}
+
+LocalMesh partition_composite(const CompositeGrid& composite,
+                              const OversetConnectivity& connectivity, int n_ranks, int rank) {
+  const ComponentGrid& grid = composite.grid;  // placed: identity transform
+  const std::vector<int> cell_rank = partition_rcb(grid.geometry.cell_centre, n_ranks);
+  auto global = [&](const CellRef& r) {
+    return static_cast<Index>(composite.cell_offset[static_cast<std::size_t>(r.grid)] + r.cell);
+  };
+  std::vector<std::vector<Index>> donors_needed(static_cast<std::size_t>(n_ranks));
+  for (Index i = 0; i < connectivity.n_receptors(); ++i) {
+    const int r = cell_rank[static_cast<std::size_t>(global(connectivity.receptors[i]))];
+    for (Index k = connectivity.donor_offsets[i]; k < connectivity.donor_offsets[i + 1]; ++k) {
+      const Index d = global(connectivity.donors[k]);
+      if (cell_rank[static_cast<std::size_t>(d)] != r)
+        donors_needed[static_cast<std::size_t>(r)].push_back(d);
+    }
+  }
+  return extract_local_mesh(grid.topology, grid.geometry, cell_rank, rank, donors_needed);
 }
 
 OversetRows overset_rows(const OversetConnectivity& connectivity,
@@ -68,11 +89,11 @@ OversetRows overset_rows(const OversetConnectivity& connectivity,
     for (Index k = connectivity.donor_offsets[i]; k < connectivity.donor_offsets[i + 1]; ++k) {
       const auto d = local_of.find(composite(connectivity.donors[k]));
       if (d == local_of.end()) {
-        throw InputError("overset: a donor of receptor cell " +
-                         std::to_string(connectivity.receptors[i].cell) + " of grid " +
-                         std::to_string(connectivity.receptors[i].grid) +
-                         " lies on another rank; the flow of overset cases runs on one rank "
-                         "until donor halos arrive with the parallel assembly");
+        throw std::logic_error("overset_rows: a donor of receptor cell " +
+                               std::to_string(connectivity.receptors[i].cell) + " of grid " +
+                               std::to_string(connectivity.receptors[i].grid) +
+                               " is not on this rank: the part was not made by "
+                               "partition_composite");
       }
       rows.donors.push_back(d->second);
       rows.weights.push_back(connectivity.weights[k]);

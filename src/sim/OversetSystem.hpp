@@ -22,10 +22,18 @@ struct CompositeGrid {
 /// Joins the grids as placed. Collective-free; every rank does the same.
 CompositeGrid combine_grids(const std::vector<ComponentGrid>& grids);
 
+/// This rank's part of the composite grid (partitioned by position like any
+/// grid), with every donor of its receptors among its ghosts: a receptor's
+/// donors sit on another grid at the same place, usually on the same rank,
+/// but near a partition boundary they may lie beyond the face layer.
+/// Collective-free; every rank passes the same connectivity.
+LocalMesh partition_composite(const CompositeGrid& composite,
+                              const OversetConnectivity& connectivity, int n_ranks, int rank);
+
 /// Roles and receptor stencils of `local`'s cells (local indices). Orphans
 /// become holes (they keep their value; max_orphans limits how many). Throws
-/// InputError when a donor is neither owned nor a ghost on this rank (overset
-/// across ranks needs donor halos, which come with the parallel assembly).
+/// std::logic_error when a donor is neither owned nor a ghost on this rank
+/// (`local` was not made by partition_composite).
 OversetRows overset_rows(const OversetConnectivity& connectivity,
                          const std::vector<Index>& cell_offset, const LocalMesh& local);
 

@@ -99,14 +99,60 @@ class OversetTest(unittest.TestCase):
         for a, b in zip(*forces):
             self.assertAlmostEqual(a, b, delta=1e-5 * abs(a))
 
-    def test_donors_on_another_rank_are_refused_clearly(self):
-        # On this three-grid case some receptor's donor lies beyond the other
-        # rank's ghost layer: the run must stop with the reason, not hang.
-        r = run("run", SOURCE / "cases/verification/cylinder-re100-overset.yaml", "--out", self.tmp / "r2",
-                "--set", "time.steps=1", mpi_ranks=2)
-        self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("lies on another rank", r.stderr)
-        self.assertIn("until donor halos arrive", r.stderr)
+    def test_donors_beyond_the_ghost_layer_give_the_one_rank_answer(self):
+        # On this three-grid case some receptors' donors lie on the other rank
+        # beyond its face layer of ghosts; they arrive as extra ghosts (donor
+        # halos). With tight linear tolerances 1 and 2 ranks must agree to
+        # round-off, not just to the default solver tolerance.
+        tight = []
+        for system in ("pressure", "momentum"):
+            for key in ("relative_tolerance", "intermediate_relative_tolerance"):
+                tight += ["--set", f"solver.{system}.{key}=1e-10"]
+        forces = []
+        for ranks in (None, 2):
+            out = self.tmp / f"h{ranks}"
+            r = run("run", SOURCE / "cases/verification/cylinder-re100-overset.yaml", "--out", out,
+                    "--set", "time.steps=5", *tight, mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rows = (out / "history.csv").read_text().splitlines()
+            header = rows[0].split(",")
+            last = dict(zip(header, map(float, rows[-1].split(","))))
+            flow = json.loads((out / "summary.json").read_text())["flow"]
+            forces.append(([last[f"force_{part}_{axis}_cylinder/wall"]
+                            for part in ("pressure", "viscous") for axis in "xy"],
+                           [flow[f"final_residual_{k}"] for k in "uvp"]))
+        # history.csv has six significant digits; summary.json all of them.
+        for a, b in zip(forces[0][0], forces[1][0]):
+            self.assertAlmostEqual(a, b, delta=2e-6 * abs(a))
+        for a, b in zip(forces[0][1], forces[1][1]):
+            self.assertAlmostEqual(a, b, delta=1e-8 * abs(a))
+
+    def test_manufactured_solution_writes_its_errors_per_cell(self):
+        # Each level's error field goes to vtk/ for ParaView, holes at zero,
+        # with iblank, so a band of large error at a fringe can be seen.
+        import vtk
+        out = self.tmp / "mms"
+        r = run("run", SOURCE / "cases/verification/mms-overset.yaml", "--out", out,
+                "--set", "grids.background.generator.cells=[8,8,1]",
+                "--set", "grids.patch.generator.cells=[6,6,1]", "--set", "time.steps=3")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        levels = json.loads((out / "summary.json").read_text())["flow"]["levels"]
+        for k, level in enumerate(levels):
+            reader = vtk.vtkXMLUnstructuredGridReader()
+            reader.SetFileName(str(out / "vtk" / f"mms_error_level{k}.vtu"))
+            reader.Update()
+            data = reader.GetOutput()
+            self.assertEqual(data.GetNumberOfCells(), level["cells"])
+            cells = data.GetCellData()
+            error = cells.GetArray("error_velocity")
+            iblank = cells.GetArray("iblank")
+            largest = max(sum(c * c for c in error.GetTuple3(i)) ** 0.5
+                          for i in range(data.GetNumberOfCells()))
+            self.assertAlmostEqual(largest, level["error_u_linf"], delta=1e-12 * largest)
+            for i in range(data.GetNumberOfCells()):
+                if iblank.GetValue(i) == 0:
+                    self.assertEqual(error.GetTuple3(i), (0.0, 0.0, 0.0))
+            self.assertIsNotNone(cells.GetArray("error_pressure"))
 
     def test_a_wall_shared_by_two_grids_is_counted_once(self):
         # Poiseuille channel whose bottom wall is also the bottom of a finer

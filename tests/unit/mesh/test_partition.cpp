@@ -100,5 +100,69 @@ TEST(Partition, HaloExchangeDeliversOwnerValuesOnEveryRank) {
   EXPECT_EQ(comm.sum(std::int64_t{lt.n_owned_cells}), t.n_cells());
 }
 
+// Global ids of the cells a part's halo plan receives from (or sends to) `partner`.
+std::vector<GlobalIndex> listed(const LocalMesh& lm, int partner, bool sending) {
+  std::vector<GlobalIndex> ids;
+  for (std::size_t i = 0; i < lm.halo.ranks.size(); ++i) {
+    if (lm.halo.ranks[i] != partner)
+      continue;
+    for (Index c : sending ? lm.halo.send_cells[i] : lm.halo.recv_cells[i])
+      ids.push_back(lm.topology.cell_global_ids[c]);
+  }
+  return ids;
+}
+
+TEST(Partition, ExtraGhostsReachRanksThatShareNoFace) {
+  // Three slabs along x: parts 0 and 2 share no face, yet part 0 needs two
+  // of part 2's cells (overset donors do that) and one of its neighbour's.
+  const MeshTopology t = cube(6);
+  const MeshGeometry g = compute_geometry(t);
+  std::vector<int> ranks(static_cast<std::size_t>(t.n_cells()));
+  for (Index c = 0; c < t.n_cells(); ++c)
+    ranks[c] = std::min(2, static_cast<int>(3.0 * g.cell_centre[c].x()));
+  std::vector<Index> far;
+  for (Index c = 0; c < t.n_cells() && far.size() < 2; ++c) {
+    if (ranks[c] == 2)
+      far.push_back(c);
+  }
+  Index near = -1, own = -1;
+  for (Index c = 0; c < t.n_cells(); ++c) {
+    if (ranks[c] == 1 && g.cell_centre[c].x() > 0.5)
+      near = c;  // in part 1 but beyond part 0's face layer
+    if (ranks[c] == 0)
+      own = c;
+  }
+  ASSERT_GE(near, 0);
+  // Duplicates and the rank's own cells are allowed in the lists.
+  const std::vector<std::vector<Index>> extra{{far[1], far[0], near, far[0], own}, {}, {}};
+  std::vector<LocalMesh> parts;
+  for (int r = 0; r < 3; ++r)
+    parts.push_back(extract_local_mesh(t, g, ranks, r, extra));
+  const LocalMesh plain = extract_local_mesh(t, g, ranks, 0);
+  // Part 0 has its face ghosts unchanged, then the three extra cells.
+  ASSERT_EQ(parts[0].topology.n_cells(), plain.topology.n_cells() + 3);
+  for (Index c = 0; c < plain.topology.n_cells(); ++c)
+    EXPECT_EQ(parts[0].topology.cell_global_ids[c], plain.topology.cell_global_ids[c]);
+  for (Index c = plain.topology.n_cells(); c < parts[0].topology.n_cells(); ++c) {
+    const GlobalIndex id = parts[0].topology.cell_global_ids[c];
+    EXPECT_TRUE(id == far[0] || id == far[1] || id == near) << id;
+    EXPECT_EQ(parts[0].geometry.cell_volume[c], g.cell_volume[id]);
+  }
+  EXPECT_EQ(parts[0].topology.n_faces(), plain.topology.n_faces());
+  // Every pair's lists agree cell for cell: what one receives, the other sends.
+  for (int a = 0; a < 3; ++a) {
+    for (int b = 0; b < 3; ++b) {
+      if (a != b) {
+        EXPECT_EQ(listed(parts[a], b, false), listed(parts[b], a, true)) << a << " from " << b;
+      }
+    }
+  }
+  // Part 2 sends to part 0 although it receives nothing from it.
+  EXPECT_EQ(listed(parts[2], 0, true), (std::vector<GlobalIndex>{far[0], far[1]}));
+  EXPECT_TRUE(listed(parts[2], 0, false).empty());
+  EXPECT_THROW(extract_local_mesh(t, g, ranks, 0, {{t.n_cells()}, {}, {}}), std::invalid_argument);
+  EXPECT_THROW(extract_local_mesh(t, g, ranks, 1, {{}}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace oversea
