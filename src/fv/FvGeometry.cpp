@@ -1,6 +1,8 @@
 #include "fv/FvGeometry.hpp"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 namespace oversea {
 
@@ -46,6 +48,26 @@ FvGeometry make_fv_geometry(const LocalMesh& mesh) {
     fv.non_orthogonal[f] = s - d * (s.dot(s) / ds);
   }
   return fv;
+}
+
+void move_zone_rigidly(FvGeometry& g, const std::vector<std::int32_t>& zone,
+                       std::int32_t moving_zone, const RigidTransform& step) {
+  if (zone.size() != static_cast<std::size_t>(g.n_cells)) {
+    throw std::invalid_argument("move_zone_rigidly: " + std::to_string(zone.size()) +
+                                " zone entries for " + std::to_string(g.n_cells) + " cells");
+  }
+  for (Index c = 0; c < g.n_cells; ++c) {
+    if (zone[c] == moving_zone)
+      g.cell_centre[c] = step.apply_to_point(g.cell_centre[c]);
+  }
+  for (Index f = 0; f < g.n_faces; ++f) {
+    if (zone[g.owner[f]] != moving_zone)
+      continue;
+    g.area[f] = step.apply_to_vector(g.area[f]);
+    g.face_centre[f] = step.apply_to_point(g.face_centre[f]);
+    g.delta[f] = step.apply_to_vector(g.delta[f]);
+    g.non_orthogonal[f] = step.apply_to_vector(g.non_orthogonal[f]);
+  }
 }
 
 }  // namespace oversea

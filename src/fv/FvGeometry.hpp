@@ -4,9 +4,11 @@
 // over-relaxed split of each area vector into an orthogonal part along the
 // centroid line and a non-orthogonal remainder (Jasak 1996, §3.3.1.3).
 
+#include <cstdint>
 #include <vector>
 
 #include "mesh/Partition.hpp"
+#include "mesh/RigidTransform.hpp"
 
 namespace oversea {
 
@@ -42,5 +44,16 @@ struct FvGeometry {
 /// Builds the FV geometry from a local mesh (geometry already in the frame the
 /// flow is solved in).
 FvGeometry make_fv_geometry(const LocalMesh& mesh);
+
+/// Moves the cells of one component grid of a composite mesh rigidly by
+/// `step` (applied to their current placement): centroids and face centres
+/// as points, area vectors, d_f and k_f as vectors. Magnitudes, weights,
+/// volumes and diffusion coefficients are invariant and kept, so this equals
+/// make_fv_geometry of the moved mesh to round-off without recomputing it.
+/// A face moves with its owner; no face joins two component grids.
+/// `zone` has one entry per local cell (OversetRows::zone). Throws
+/// std::invalid_argument on a size mismatch.
+void move_zone_rigidly(FvGeometry& geometry, const std::vector<std::int32_t>& zone,
+                       std::int32_t moving_zone, const RigidTransform& step);
 
 }  // namespace oversea
