@@ -325,8 +325,10 @@ class Assembler {
         field[c] = !w.body_hole[c] && !w.covered[c] && !w.forced[c];
         passable[c] = !w.body_hole[c];
       }
-      // Forced receptors seed the fringe too, so covered cells next to an
-      // overset boundary stay receptors rather than leaving holes beside it.
+      // Fringe layers count from field cells only. Forced receptors (next to
+      // an overset boundary or a body hole) are receptors whatever their
+      // layer, but do not seed layers of their own: a covered cell beyond
+      // fringe_layers of the field is a hole even beside a forced receptor.
       const std::vector<int> layer =
           layers_from(*w.locator, field, passable, m_options.fringe_layers);
       for (Index c = 0; c < n; ++c) {

@@ -280,6 +280,17 @@ OuterIterationReport PimpleSolver::step(Real dt) {
       m_old[i] = m_state.velocity[i].cells;
     m_old_flux = m_state.flux;
     m_state.time = m_time + dt;
+    if (!m_swept.empty() || !m_swept_old.empty()) {
+      // BDF2 takes the face's swept rate at t^{n+1}, extrapolated from the
+      // last two steps' mean rates; Euler (and BDF2's first step) the mean.
+      const bool bdf2 =
+          m_options.time_scheme == TimeScheme::bdf2 && m_steps_taken > 0 && !m_swept_old.empty();
+      m_mesh_flux.assign(m_geometry.n_faces, 0.0);
+      for (Index f = 0; f < m_geometry.n_faces; ++f) {
+        const Real now = m_swept.empty() ? 0.0 : m_swept[f];
+        m_mesh_flux[f] = bdf2 ? (1.5 * now - 0.5 * m_swept_old[f]) / dt : now / dt;
+      }
+    }
     int velocity_iterations = 0, pressure_iterations = 0;
     for (int k = 0; k < m_options.outer_iterations; ++k) {
       report = outer_iteration(dt, true, k + 1 == m_options.outer_iterations);
@@ -298,6 +309,9 @@ OuterIterationReport PimpleSolver::step(Real dt) {
   ++m_steps_taken;
   if (transient)
     m_time += dt;
+  // What swept now is the previous step's motion for the next one.
+  m_swept_old = std::move(m_swept);
+  m_swept.clear();
   return report;
 }
 
@@ -314,6 +328,14 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
   std::vector<Vec3> grad_p = pressure_gradient();
 
   const std::vector<Real> nu(g.n_faces, m_fluid.kinematic_viscosity);
+  // Momentum is carried through the faces relative to their motion.
+  std::vector<Real> moving_flux;
+  if (!m_mesh_flux.empty()) {
+    moving_flux = m_state.flux;
+    for (Index f = 0; f < g.n_faces; ++f)
+      moving_flux[f] -= m_mesh_flux[f];
+  }
+  const std::vector<Real>& relative_flux = m_mesh_flux.empty() ? m_state.flux : moving_flux;
   std::array<FaceMatrix, 3> momentum;
   std::array<std::vector<Real>, 3> previous;  // velocity before this iteration
   for (int i = 0; i < 3; ++i) {
@@ -326,7 +348,7 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     FaceMatrix m(n, g.n_internal_faces);
     if (transient)
       add_time_derivative(g, dt, scheme, m_old[i], m_old_old[i], m);
-    add_convection(g, m_state.flux, m_options.convection, u, grad_u, m);
+    add_convection(g, relative_flux, m_options.convection, u, grad_u, m);
     add_diffusion(g, nu, u, grad_u, m);
     if (m_body_force) {
       for (Index c = 0; c < n; ++c)
@@ -626,6 +648,60 @@ void PimpleSolver::correct_velocity(const std::array<std::vector<Real>, 3>& h_by
     }
     exchange(u);
   }
+}
+
+void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Real>& swept_volume,
+                                std::int32_t zone) {
+  FvGeometry& g = m_geometry;
+  if (m_options.steady)
+    throw InputError("a grid can move only in a transient run (time.mode: transient)");
+  if (swept_volume.size() != static_cast<std::size_t>(g.n_faces)) {
+    throw std::logic_error("PimpleSolver::move_rigidly: " + std::to_string(swept_volume.size()) +
+                           " swept volumes for " + std::to_string(g.n_faces) + " faces");
+  }
+  std::vector<std::int32_t> all;
+  const std::vector<std::int32_t>* zones = &m_overset.zone;
+  if (zone < 0 || m_overset.zone.empty()) {
+    all.assign(static_cast<std::size_t>(g.n_cells), 0);
+    zones = &all;
+    zone = 0;
+  }
+  const std::vector<Vec3> area_before = g.area;
+  move_zone_rigidly(g, *zones, zone, step);
+  // Earlier fluxes went through the faces as they were: carry each to the
+  // turned face by the change of u_f·S_f with the velocity of its own time
+  // level, so φ − u_f·S_f (the Rhie–Chow time correction) is unchanged.
+  auto face_velocity = [&](const std::array<std::vector<Real>, 3>& u, Index f) {
+    Vec3 uf;
+    for (int i = 0; i < 3; ++i)
+      uf[i] = face_interpolate(g, u[i], f);
+    return uf;
+  };
+  std::array<std::vector<Real>, 3> current;
+  for (int i = 0; i < 3; ++i)
+    current[i] = m_state.velocity[i].cells;
+  for (Index f = 0; f < g.n_faces; ++f) {
+    if ((*zones)[g.owner[f]] != zone)
+      continue;
+    const Vec3 change = g.area[f] - area_before[f];
+    if (f < g.n_internal_faces) {
+      m_state.flux[f] += face_velocity(current, f).dot(change);
+      m_old_flux[f] += face_velocity(m_old, f).dot(change);
+    } else {
+      Vec3 ub;
+      for (int i = 0; i < 3; ++i)
+        ub[i] = m_state.velocity[i].boundary[g.boundary_index(f)];
+      m_state.flux[f] += ub.dot(change);
+      m_old_flux[f] += ub.dot(change);
+    }
+  }
+  // The least-squares matrices turn with the cells.
+  m_ls = make_least_squares_weights(g);
+  m_pressure_ls = make_least_squares_weights(g, m_pressure_ls.use_patch);
+  if (m_swept.empty())
+    m_swept.assign(static_cast<std::size_t>(g.n_faces), 0.0);
+  for (Index f = 0; f < g.n_faces; ++f)
+    m_swept[f] += swept_volume[f];
 }
 
 void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const {

@@ -73,6 +73,20 @@ class PimpleSolver {
   /// for a single grid).
   const std::vector<ZoneMassBalance>& fringe_balance() const { return m_fringe_balance; }
 
+  /// Moves this rank's cells of component grid `zone` (every cell when
+  /// `zone` is −1, e.g. a single grid moving with its body) rigidly by `step`
+  /// before the next step(); `swept_volume` holds each local face's volume
+  /// swept by this motion (mesh/SweptVolume, along its area vector, zero
+  /// for faces of cells that stay). The next step convects with the flux
+  /// relative to the faces' motion, φ − φ_mesh, φ_mesh from the swept
+  /// volumes (BDF2: (3/2 δV^{n+1/2} − 1/2 δV^{n−1/2})/Δt), which closes on
+  /// every cell to round-off (the geometric conservation law; volumes do
+  /// not change). Fluxes of earlier time levels are carried to the turned
+  /// faces so that the Rhie–Chow time correction still compares each with
+  /// the face it went through. Transient only; InputError in steady mode.
+  void move_rigidly(const RigidTransform& step, const std::vector<Real>& swept_volume,
+                    std::int32_t zone = -1);
+
   /// A body-force source per unit mass, evaluated at cell centroids [m/s²].
   void set_body_force(std::function<Vec3(const Vec3&)> force) { m_body_force = std::move(force); }
 
@@ -110,6 +124,9 @@ class PimpleSolver {
   FlowState m_state;
   std::array<std::vector<Real>, 3> m_old, m_old_old;  // velocity at previous steps
   std::vector<Real> m_old_flux, m_old_old_flux;
+  // Moving grids: volumes swept in the coming and in the last step, and the
+  // mesh-motion flux of the step being solved (empty while nothing moves).
+  std::vector<Real> m_swept, m_swept_old, m_mesh_flux;
   int m_steps_taken = 0;
   Real m_time = 0;  // time of the last completed step
   bool m_needs_reference = true;

@@ -208,6 +208,16 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     }
     if (args.restart && !flow)
       throw InputError("--restart: the case has no flow section, so there is nothing to restart");
+    if (flow && flow->verification &&
+        (flow->verification->type == "manufactured-solution" ||
+         flow->verification->type == "taylor-green")) {
+      for (const ComponentGrid& g : grids) {
+        if (g.motion) {
+          throw InputError("grid '" + g.name + "': motion: a " + flow->verification->type +
+                           " study solves fixed grids; remove the motion");
+        }
+      }
+    }
     if (mode != Mode::mesh && flow && flow->verification &&
         flow->verification->type == "manufactured-solution") {
       summary["flow"] = run_manufactured_solution(

@@ -87,6 +87,8 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
       grid.transform = read_transform(*t);
     if (g.has("priority"))
       grid.priority = g.required<int>("priority");
+    if (auto m = g.optional_section("motion"))
+      grid.motion = read_grid_motion(*m, grid.transform.translation);
 
     grid.patches.resize(grid.topology.patches.size());
     for (std::size_t p = 0; p < grid.topology.patches.size(); ++p) {

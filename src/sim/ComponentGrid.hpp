@@ -12,6 +12,7 @@
 #include "mesh/MeshGeometry.hpp"
 #include "mesh/RigidTransform.hpp"
 #include "mesh/SurfaceMesh.hpp"
+#include "sim/GridMotion.hpp"
 
 namespace oversea {
 
@@ -43,6 +44,9 @@ struct ComponentGrid {
   std::vector<std::string> notes;  ///< the generator's choices
   /// Overset: overrides cell size when grids overlap (higher wins).
   std::optional<int> priority;
+  /// A prescribed rigid motion (`motion:`); the grid stays where it is placed
+  /// when absent.
+  std::optional<GridMotion> motion;
 };
 
 /// Reads the case's `grids:` list, generates each grid and computes its

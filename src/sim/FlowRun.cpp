@@ -2,12 +2,14 @@
 
 #include <chrono>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "flow/PimpleSolver.hpp"
 #include "mesh/Partition.hpp"
+#include "mesh/SweptVolume.hpp"
 #include "sim/BodyDrag.hpp"
 #include "sim/CylinderMetrics.hpp"
 #include "sim/FlowCheckpoint.hpp"
@@ -91,6 +93,29 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
     }
   }
+  // A grid moving with a prescribed motion: one grid for now, since moving
+  // overset grids need their assembly redone every step (issue 5).
+  for (const ComponentGrid& g : grids) {
+    if (g.motion && options.assembly) {
+      throw InputError("grid '" + g.name +
+                       "': motion: a moving grid in an overset case needs the assembly redone "
+                       "every step, which is not there yet; a single moving grid runs");
+    }
+    for (std::size_t p = 0; p < g.patches.size() && g.motion; ++p) {
+      if (g.patches[p].parabolic_span) {
+        throw InputError("grid '" + g.name + "', patch '" + g.topology.patches[p].name +
+                         "': an inlet profile is a function of position, and the grid moves; "
+                         "give a uniform velocity, or keep this grid fixed");
+      }
+    }
+    if (g.motion && flow.pimple.steady)
+      throw InputError("grid '" + g.name + "': motion: a moving grid needs time.mode transient");
+    if (g.motion && options.restart_from) {
+      throw InputError("--restart: grid '" + g.name +
+                       "' moves, and checkpoints do not hold moving grids yet");
+    }
+  }
+  const std::optional<GridMotion> motion = options.assembly ? std::nullopt : grids.front().motion;
   // An overset case is solved on the grids joined into one mesh, coupled by
   // the receptor rows.
   std::optional<CompositeGrid> composite;
@@ -114,7 +139,26 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   }
   grid.topology = MeshTopology{};
   grid.geometry = MeshGeometry{};
-  GridFlow flow_solver(grid, std::move(part), flow, comm, log, {}, std::move(rows));
+  // The walls of a moving grid move with it: each face centroid is the
+  // material point that was there at t = 0.
+  BoundaryOverride moving_walls;
+  if (motion) {
+    for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+      if (grid.patches[p].type == "wall" && grid.patches[p].velocity) {
+        throw InputError("grid '" + grid.name + "', patch '" + part.topology.patches[p].name +
+                         "': a wall of a moving grid moves with it; remove its velocity");
+      }
+    }
+    moving_walls = [&grid, motion](const LocalMesh& mesh,
+                                   Index p) -> std::unique_ptr<FlowBoundary> {
+      if (grid.patches[p].type != "wall")
+        return nullptr;
+      return make_prescribed_velocity_boundary(
+          mesh, p, [motion](const Vec3& x0, Real t) { return motion->point_velocity(x0, t); });
+    };
+  }
+  const RigidTransform placement = grid.transform;  // at t = 0
+  GridFlow flow_solver(grid, std::move(part), flow, comm, log, moving_walls, std::move(rows));
   PimpleSolver& solver = flow_solver.solver();
   const LocalMesh& local = flow_solver.local();
 
@@ -226,6 +270,17 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     for (step = first_step; step <= flow.steps; ++step) {
       last_good = solver.state();
       last_good_time = time;
+      if (motion) {
+        // The grid goes where the motion is at the end of the step; the
+        // faces' swept volumes give the mesh-motion fluxes.
+        const RigidTransform from = motion->displacement(time),
+                             to = motion->displacement(time + flow.dt);
+        const std::vector<Real> swept =
+            swept_volumes(local.topology, transform_points(local.topology.points, from * placement),
+                          transform_points(local.topology.points, to * placement));
+        solver.move_rigidly(to * from.inverse(), swept);
+        grid.transform = to * placement;
+      }
       last = solver.step(flow.dt);
       time += flow.pimple.steady ? 1.0 : flow.dt;
       outer_total += flow.pimple.steady ? 1 : flow.pimple.outer_iterations;
@@ -343,6 +398,23 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       fringe.push_back(z);
     }
     j["fringe_mass_balance"] = fringe;
+  }
+  if (motion) {
+    // Where the motion has taken the grid's body at the end: its reference
+    // point and attitude (the seed's Euler angles).
+    const BodyState body = motion->motion->state_at(time);
+    const EulerAngles e = body.euler();
+    const Real deg = 180.0 / std::numbers::pi;
+    Json m = Json::object();
+    m["type"] = motion->type;
+    Json position = Json::array();
+    for (int k = 0; k < 3; ++k)
+      position.push_back(body.position[k]);
+    m["position"] = position;
+    m["yaw_deg"] = e.yaw * deg;
+    m["pitch_deg"] = e.pitch * deg;
+    m["roll_deg"] = e.roll * deg;
+    j["motion"] = m;
   }
   j["time_loop_wall_s"] = wall;
   j["pressure_iterations_per_step"] =

@@ -47,3 +47,8 @@ set_tests_properties(flow-verification PROPERTIES LABELS "verification" ENVIRONM
 add_test(NAME flow-verification-long COMMAND ${OVERSEA_PYTHON} -m unittest -v test_flow_long
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(flow-verification-long PROPERTIES LABELS "long" ENVIRONMENT "${cli_env}" TIMEOUT 10800)
+
+# Moving grids through the command (issue 5).
+add_test(NAME moving-grids COMMAND ${OVERSEA_PYTHON} -m unittest -v test_moving
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(moving-grids PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)

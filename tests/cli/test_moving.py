@@ -1,0 +1,144 @@
+"""Moving grids through the command (issue 5): a uniform stream kept to
+round-off on an oscillating, turning grid (on 1 and 2 ranks), a vortex that
+stays where the fluid puts it while the grid slides under it, and clear
+errors for what moving grids do not do yet."""
+import json
+import pathlib
+import shutil
+import tempfile
+import textwrap
+import unittest
+
+from test_cli import SOURCE, run
+
+FREESTREAM = SOURCE / "cases/verification/freestream-moving.yaml"
+
+# A Lamb-Oseen vortex carried by a slow stream (0.2 m/s) through a square
+# grid; `motion` is added below to slide the grid under it.
+VORTEX_CASE = textwrap.dedent("""\
+    name: vortex-under-a-moving-grid
+    grids:
+      - name: box
+        generator:
+          type: cartesian-box
+          min: [-2.0, -2.0, -0.05]
+          max: [2.0, 2.0, 0.05]
+          cells: [40, 40, 1]
+          two_d: true
+    {motion}
+    flow:
+      kinematic_viscosity: 0.001
+      free_stream: [0.2, 0.0, 0.0]
+      initial_velocity: [0.2, 0.0, 0.0]
+      initial_vortex: {{centre: [-0.4, 0.0, 0.0], circulation: 1.0, core_radius: 0.3}}
+    time:
+      mode: transient
+      dt: 0.05
+      steps: 40
+    """)
+
+
+def vortex_centre(vtu):
+    """Pressure-weighted centroid of the cells below 60 % of the minimum
+    kinematic pressure: the vortex core, to a fraction of a cell."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    reader = (vtk.vtkXMLPUnstructuredGridReader() if str(vtu).endswith(".pvtu")
+              else vtk.vtkXMLUnstructuredGridReader())
+    reader.SetFileName(str(vtu))
+    reader.Update()
+    data = reader.GetOutput()
+    centres = vtk.vtkCellCenters()
+    centres.SetInputData(data)
+    centres.Update()
+    x = vtk_to_numpy(centres.GetOutput().GetPoints().GetData())
+    p = vtk_to_numpy(data.GetCellData().GetArray("kinematic_pressure"))
+    core = p < 0.6 * p.min()
+    w = p[core] - 0.6 * p.min()
+    return (x[core] * w[:, None]).sum(axis=0) / w.sum()
+
+
+class MovingGridTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-moving-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_uniform_stream_stays_uniform_on_1_and_2_ranks(self):
+        deviations = []
+        for ranks in (None, 2):
+            out = self.tmp / f"r{ranks}"
+            r = run("run", FREESTREAM, "--out", out, mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            flow = json.loads((out / "summary.json").read_text())["flow"]
+            deviations.append(flow["max_velocity_deviation"])
+            # The grid did move: at t = 2 s the harmonic motion (f = 0.5 Hz,
+            # rotation phase 60 deg) has it turned by 20 sin(2 pi + 60 deg) deg.
+            motion = flow["motion"]
+            self.assertAlmostEqual(motion["yaw_deg"], 20 * 3 ** 0.5 / 2, delta=1e-9)
+        for d in deviations:
+            self.assertLess(d, 1e-12)
+
+    def test_a_vortex_is_not_dragged_along_by_the_grid(self):
+        # The same vortex on a fixed grid and on one sliding at 0.5 m/s (1 m,
+        # 10 cells, by the end): the mesh-motion fluxes take the grid's motion
+        # out of the convection, so the core ends where the stream took it.
+        centres = []
+        for name, motion in (("fixed", ""),
+                             ("sliding", "    motion: {type: constant-velocity, velocity: [0.5, 0.0, 0.0]}")):
+            case = self.tmp / f"{name}.yaml"
+            case.write_text(VORTEX_CASE.format(motion=motion))
+            out = self.tmp / name
+            r = run("run", case, "--out", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            centres.append(vortex_centre(out / "vtk" / "box_40.vtu"))
+        fixed, sliding = centres
+        # The sliding grid on two ranks: each moves its own part.
+        out = self.tmp / "sliding2"
+        r = run("run", self.tmp / "sliding.yaml", "--out", out, mpi_ranks=2)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        two = vortex_centre(out / "vtk" / "box_40.pvtu")
+        self.assertLess(abs(two - sliding).max(), 1e-6, (sliding, two))
+        h = 0.1
+        self.assertLess(abs(fixed[0] - 0.0), 0.5 * h, fixed)  # −0.4 + 0.2 × 2 s
+        # Convected through cells at other places, the core lands within half
+        # a cell of the fixed grid's (0.036 m apart when this was written);
+        # without the mesh-motion fluxes it is dragged the full 1 m.
+        self.assertLess(abs(sliding[0] - fixed[0]), 0.5 * h, (fixed, sliding))
+        self.assertLess(abs(sliding[1] - fixed[1]), 0.5 * h, (fixed, sliding))
+
+    def test_what_moving_grids_do_not_do_yet_is_refused(self):
+        r = run("run", SOURCE / "cases/verification/uniform-flow-overset.yaml", "--out", self.tmp / "o",
+                "--set", "grids.patch.motion={type: harmonic, frequency: 1.0, amplitude: [0.1, 0, 0]}")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("assembly redone every step", r.stderr)
+        steady = self.tmp / "steady.yaml"
+        steady.write_text(VORTEX_CASE.format(
+            motion="    motion: {type: constant-velocity, velocity: [0.5, 0.0, 0.0]}").replace(
+            "mode: transient\n  dt: 0.05\n  steps: 40", "mode: steady\n  steps: 5"))
+        r = run("run", steady, "--out", self.tmp / "s")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("time.mode transient", r.stderr)
+        r = run("run", SOURCE / "cases/verification/mms-steady.yaml", "--out", self.tmp / "m",
+                "--set", "grids.box.motion={type: constant-velocity, velocity: [0.1, 0, 0]}")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("study solves fixed grids", r.stderr)
+        profiled = self.tmp / "profiled.yaml"
+        profiled.write_text(VORTEX_CASE.format(motion=textwrap.indent(textwrap.dedent("""\
+            patches:
+              x_min:
+                type: inlet
+                velocity: [0.3, 0.0, 0.0]
+                profile: {type: parabolic, from: [-2.0, -2.0, 0.0], to: [-2.0, 2.0, 0.0]}
+            motion: {type: constant-velocity, velocity: [0.5, 0.0, 0.0]}"""), "    ")))
+        r = run("run", profiled, "--out", self.tmp / "p")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("inlet profile is a function of position", r.stderr)
+        r = run("run", FREESTREAM, "--out", self.tmp / "f", "--set", "grids.box.motion.frequency=0")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("frequency", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
