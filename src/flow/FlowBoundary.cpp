@@ -85,7 +85,8 @@ class OversetBoundary final : public FlowBoundary {
 
 // Far field: inflow faces (free stream entering) take the free-stream velocity
 // with p zero-gradient; outflow faces have velocity zero-gradient and p fixed
-// at the reference, decided per face by the sign of u∞·S.
+// at the reference, decided per face by the sign of u∞·S relative to the
+// face's own motion (u∞·S − φ_mesh on a moving grid).
 class FarField final : public FlowBoundary {
  public:
   FarField(const Vec3& free_stream, Real pressure)
@@ -102,7 +103,9 @@ class FarField final : public FlowBoundary {
     }
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
       const Index k = f - patch.first_face;
-      const bool inflow = m_free_stream.dot(g.area[f]) < 0;
+      const Real relative =
+          m_free_stream.dot(g.area[f]) - (s.mesh_flux.empty() ? 0.0 : s.mesh_flux[f]);
+      const bool inflow = relative < 0;
       for (int i = 0; i < 3; ++i) {
         bcs[i]->internal[k] = inflow ? 0.0 : 1.0;
         bcs[i]->value[k] = inflow ? m_free_stream[i] : 0.0;

@@ -21,7 +21,10 @@ struct FlowState {
   std::array<ScalarField, 3> velocity;
   ScalarField pressure;    ///< kinematic pressure p/ρ [m²/s²]
   std::vector<Real> flux;  ///< volume flux per face [m³/s]
-  Real time = 0;           ///< time level being solved for [s]
+  /// Mesh-motion flux per face of the step being solved [m³/s]: the faces'
+  /// swept volume rate (empty while no grid moves).
+  std::vector<Real> mesh_flux;
+  Real time = 0;  ///< time level being solved for [s]
 };
 
 /// One patch's flow boundary condition.

@@ -285,10 +285,10 @@ OuterIterationReport PimpleSolver::step(Real dt) {
       // last two steps' mean rates; Euler (and BDF2's first step) the mean.
       const bool bdf2 =
           m_options.time_scheme == TimeScheme::bdf2 && m_steps_taken > 0 && !m_swept_old.empty();
-      m_mesh_flux.assign(m_geometry.n_faces, 0.0);
+      m_state.mesh_flux.assign(m_geometry.n_faces, 0.0);
       for (Index f = 0; f < m_geometry.n_faces; ++f) {
         const Real now = m_swept.empty() ? 0.0 : m_swept[f];
-        m_mesh_flux[f] = bdf2 ? (1.5 * now - 0.5 * m_swept_old[f]) / dt : now / dt;
+        m_state.mesh_flux[f] = bdf2 ? (1.5 * now - 0.5 * m_swept_old[f]) / dt : now / dt;
       }
     }
     int velocity_iterations = 0, pressure_iterations = 0;
@@ -330,12 +330,12 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
   const std::vector<Real> nu(g.n_faces, m_fluid.kinematic_viscosity);
   // Momentum is carried through the faces relative to their motion.
   std::vector<Real> moving_flux;
-  if (!m_mesh_flux.empty()) {
+  if (!m_state.mesh_flux.empty()) {
     moving_flux = m_state.flux;
     for (Index f = 0; f < g.n_faces; ++f)
-      moving_flux[f] -= m_mesh_flux[f];
+      moving_flux[f] -= m_state.mesh_flux[f];
   }
-  const std::vector<Real>& relative_flux = m_mesh_flux.empty() ? m_state.flux : moving_flux;
+  const std::vector<Real>& relative_flux = m_state.mesh_flux.empty() ? m_state.flux : moving_flux;
   std::array<FaceMatrix, 3> momentum;
   std::array<std::vector<Real>, 3> previous;  // velocity before this iteration
   for (int i = 0; i < 3; ++i) {

@@ -124,9 +124,9 @@ class PimpleSolver {
   FlowState m_state;
   std::array<std::vector<Real>, 3> m_old, m_old_old;  // velocity at previous steps
   std::vector<Real> m_old_flux, m_old_old_flux;
-  // Moving grids: volumes swept in the coming and in the last step, and the
-  // mesh-motion flux of the step being solved (empty while nothing moves).
-  std::vector<Real> m_swept, m_swept_old, m_mesh_flux;
+  // Moving grids: volumes swept in the coming and in the last step (the
+  // mesh-motion flux of the step being solved is in m_state).
+  std::vector<Real> m_swept, m_swept_old;
   int m_steps_taken = 0;
   Real m_time = 0;  // time of the last completed step
   bool m_needs_reference = true;

@@ -89,6 +89,24 @@ TEST(FlowBoundary, FarFieldSwitchesByTheSignOfTheFreeStream) {
   EXPECT_TRUE(outflow->fixes_pressure());
 }
 
+TEST(FlowBoundary, FarFieldOnAMovingGridSwitchesByTheRelativeFlux) {
+  // The free stream enters through x_min, but the face runs away from it
+  // faster: relative to the face the fluid leaves, so it is an outflow face.
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  const Index f = c.g.patches[p].first_face;
+  auto far = make_flow_boundary("far-field", std::nullopt, std::nullopt, Vec3(1, 0, 0), "test");
+  c.state.mesh_flux.assign(static_cast<std::size_t>(c.g.n_faces), 0.0);
+  c.state.mesh_flux[f] = 2.0 * Vec3(1, 0, 0).dot(c.g.area[f]);  // face moving at 2 m/s along +x
+  far->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].internal[0], 1.0);  // zero gradient: outflow
+  EXPECT_EQ(c.state.pressure.bcs[p].internal[0], 0.0);
+  c.state.mesh_flux[f] = 0.5 * Vec3(1, 0, 0).dot(c.g.area[f]);  // slower than the stream
+  far->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].internal[0], 0.0);  // inflow again
+  EXPECT_EQ(c.state.velocity[0].bcs[p].value[0], 1.0);
+}
+
 TEST(FlowBoundary, OutletFixesPressure) {
   OneCell c;
   const Index p = c.mesh.topology.find_patch("x_min");
