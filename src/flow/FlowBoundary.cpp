@@ -114,7 +114,11 @@ class FarField final : public FlowBoundary {
       bcs[3]->value[k] = inflow ? 0.0 : m_pressure;
     }
   }
-  bool fixes_pressure() const override { return m_free_stream.squaredNorm() > 0; }
+  // Where the fluid leaves, the pressure is fixed: with a free stream some
+  // face of a surrounding far field is an outflow face, and in still fluid
+  // every face is (a grid moving through it has outflow faces behind it).
+  // A pressure reference on top would over-constrain the system.
+  bool fixes_pressure() const override { return true; }
   bool fixes_flux() const override { return false; }
 
  private:

@@ -105,6 +105,13 @@ TEST(FlowBoundary, FarFieldOnAMovingGridSwitchesByTheRelativeFlux) {
   far->update(c.g, p, c.state);
   EXPECT_EQ(c.state.velocity[0].bcs[p].internal[0], 0.0);  // inflow again
   EXPECT_EQ(c.state.velocity[0].bcs[p].value[0], 1.0);
+  // In still fluid every face of a fixed grid lets fluid out: p is fixed
+  // there, so the case needs no pressure reference.
+  auto still = make_flow_boundary("far-field", std::nullopt, std::nullopt, Vec3::Zero(), "test");
+  c.state.mesh_flux.clear();
+  still->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.pressure.bcs[p].internal[0], 0.0);
+  EXPECT_TRUE(still->fixes_pressure());
 }
 
 TEST(FlowBoundary, OutletFixesPressure) {
