@@ -101,14 +101,14 @@ class FarField final : public FlowBoundary {
       bc->kind = BcKind::linear;
       bc->internal.resize(bc->value.size());
     }
+    const Vec3 stream = m_free_stream - s.frame_velocity;
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
       const Index k = f - patch.first_face;
-      const Real relative =
-          m_free_stream.dot(g.area[f]) - (s.mesh_flux.empty() ? 0.0 : s.mesh_flux[f]);
+      const Real relative = stream.dot(g.area[f]) - (s.mesh_flux.empty() ? 0.0 : s.mesh_flux[f]);
       const bool inflow = relative < 0;
       for (int i = 0; i < 3; ++i) {
         bcs[i]->internal[k] = inflow ? 0.0 : 1.0;
-        bcs[i]->value[k] = inflow ? m_free_stream[i] : 0.0;
+        bcs[i]->value[k] = inflow ? stream[i] : 0.0;
       }
       bcs[3]->internal[k] = inflow ? 1.0 : 0.0;
       bcs[3]->value[k] = inflow ? 0.0 : m_pressure;

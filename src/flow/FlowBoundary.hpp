@@ -24,6 +24,10 @@ struct FlowState {
   /// Mesh-motion flux per face of the step being solved [m³/s]: the faces'
   /// swept volume rate (empty while no grid moves).
   std::vector<Real> mesh_flux;
+  /// Velocity of the frame the flow is solved in, relative to the inertial
+  /// frame [m/s] (zero unless the case translates the frame with a body):
+  /// far fields see the free stream u∞ − v_frame.
+  Vec3 frame_velocity = Vec3::Zero();
   Real time = 0;  ///< time level being solved for [s]
 };
 

@@ -87,6 +87,11 @@ class PimpleSolver {
   void move_rigidly(const RigidTransform& step, const std::vector<Real>& swept_volume,
                     std::int32_t zone = -1);
 
+  /// Velocity of the frame the flow is solved in [m/s], for the steps from
+  /// now on: far fields then see u∞ − v_frame (FlowState::frame_velocity).
+  /// The frame's apparent force is the caller's body force.
+  void set_frame_velocity(const Vec3& v) { m_state.frame_velocity = v; }
+
   /// A body-force source per unit mass, evaluated at cell centroids [m/s²].
   void set_body_force(std::function<Vec3(const Vec3&)> force) { m_body_force = std::move(force); }
 

@@ -15,6 +15,7 @@
 #include "sim/DemoCase.hpp"
 #include "sim/FlowCase.hpp"
 #include "sim/FlowRun.hpp"
+#include "sim/FrameComparison.hpp"
 #include "sim/ManufacturedSolution.hpp"
 #include "sim/MeshStage.hpp"
 #include "sim/OutputDirectory.hpp"
@@ -241,7 +242,10 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       options.checkpoint_interval = header.checkpoint_interval;
       options.restart_from = args.restart;
       options.assembly = assembly.get();
-      summary["flow"] = run_flow(std::move(grids), *flow, options, out, comm, log);
+      if (flow->verification && flow->verification->type == "frame-comparison")
+        summary["flow"] = run_frame_comparison(std::move(grids), *flow, options, out, comm, log);
+      else
+        summary["flow"] = run_flow(std::move(grids), *flow, options, out, comm, log);
       if (args.restart)
         summary["restarted_from"] = args.restart->string();
       summary["solver"] = flow->pimple.steady ? "SIMPLE" : "PIMPLE";

@@ -75,6 +75,17 @@ FlowCase read_flow_case(const CaseSection& root) {
     v->finish();
     c.initial_vortex = vortex;
   }
+  if (auto f = flow.optional_section("frame")) {
+    for (const char* key : {"rotation_amplitude_deg", "rotation_axis", "rotation_phase_deg",
+                            "angular_velocity_deg"}) {
+      if (f->has(key)) {
+        throw InputError(f->where(key) + ": " + f->path() + "." + key +
+                         ": a frame of reference only translates; rotation is done by moving "
+                         "grids (DESIGN.md, frames of reference)");
+      }
+    }
+    c.frame = read_grid_motion(*f, Vec3::Zero());
+  }
   flow.finish();
 
   const CaseSection time = root.section("time");
@@ -129,7 +140,7 @@ FlowCase read_flow_case(const CaseSection& root) {
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
     spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
-                                   "taylor-green", "uniform-flow"});
+                                   "taylor-green", "uniform-flow", "frame-comparison"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -159,6 +170,13 @@ FlowCase read_flow_case(const CaseSection& root) {
       spec.diameter = v->required<double>("diameter", Range::positive());
       spec.speed = v->required<double>("speed", Range::positive());
       spec.wall_patch = v->optional<std::string>("wall", "wall");
+    } else if (spec.type == "frame-comparison") {
+      spec.wall_patch = v->optional<std::string>("wall", "wall");
+      spec.analysis_start = v->optional<double>("analysis_start", 0.0, Range::non_negative());
+      if (c.pimple.steady) {
+        throw InputError(v->where("type") + ": " + v->path() +
+                         ": a moving grid needs time.mode: transient");
+      }
     } else if (spec.type == "taylor-green") {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (c.pimple.steady) {

@@ -9,12 +9,14 @@
 #include "core/CaseSection.hpp"
 #include "flow/PimpleOptions.hpp"
 #include "linalg/LinearSolver.hpp"
+#include "sim/GridMotion.hpp"
 
 namespace oversea {
 
 /// A comparison against published data computed at the end of a run.
 struct VerificationSpec {
-  /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green, uniform-flow
+  /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green,
+  /// uniform-flow, frame-comparison (wall, analysis_start)
   std::string type;
   int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
@@ -50,6 +52,11 @@ struct FlowCase {
   Vec3 initial_velocity = Vec3::Zero();
   Vec3 free_stream = Vec3::Zero();
   std::optional<InitialVortex> initial_vortex;
+  /// `flow.frame`: the flow is solved in a frame translating with this
+  /// motion (no rotation: rotation is always by moving grids, DESIGN.md).
+  /// The fluid gets the apparent force −a_frame per unit mass, far fields
+  /// see u∞ − v_frame, and initial_velocity (inertial) becomes relative.
+  std::optional<GridMotion> frame;
   int steps = 0;                 ///< time steps (transient) or SIMPLE iterations (steady)
   Real dt = 0;                   ///< [s]; unused when steady
   Real steady_tolerance = 1e-6;  ///< steady: stop when all residuals are below it

@@ -1,5 +1,6 @@
 #include "sim/FlowRun.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -116,6 +117,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     }
   }
   const std::optional<GridMotion> motion = options.assembly ? std::nullopt : grids.front().motion;
+  const std::optional<GridMotion>& frame = flow.frame;
+  if (frame && flow.pimple.steady)
+    throw InputError("flow.frame: a translating frame needs time.mode transient");
+  if (frame && options.restart_from)
+    throw InputError("--restart: checkpoints do not hold a translating frame yet");
   // An overset case is solved on the grids joined into one mesh, coupled by
   // the receptor rows.
   std::optional<CompositeGrid> composite;
@@ -158,10 +164,29 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     };
   }
   const RigidTransform placement = grid.transform;  // at t = 0
-  GridFlow flow_solver(grid, std::move(part), flow, comm, log, moving_walls, std::move(rows));
+  // In a translating frame the fluid starts with the inertial initial
+  // velocity less the frame's.
+  FlowCase in_frame = flow;
+  if (frame) {
+    const Vec3 v0 = frame->motion->state_at(0.0).inertial_velocity();
+    in_frame.initial_velocity -= v0;
+    if (in_frame.velocity_limit < 0) {
+      in_frame.velocity_limit =
+          100 * std::max({flow.free_stream.norm(), flow.initial_velocity.norm(), v0.norm(), 1e-3});
+    }
+  }
+  GridFlow flow_solver(grid, std::move(part), in_frame, comm, log, moving_walls, std::move(rows));
   PimpleSolver& solver = flow_solver.solver();
   const LocalMesh& local = flow_solver.local();
 
+  Index force_patch = -1;
+  if (options.force_history) {
+    force_patch = local.topology.find_patch(options.force_patch);
+    if (force_patch < 0) {
+      throw InputError("verification.wall: grid '" + grid.name + "' has no patch '" +
+                       options.force_patch + "'");
+    }
+  }
   std::vector<Index> wall_patches;
   for (std::size_t p = 0; p < grid.patches.size(); ++p) {
     if (grid.patches[p].type == "wall")
@@ -281,6 +306,14 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         solver.move_rigidly(to * from.inverse(), swept);
         grid.transform = to * placement;
       }
+      if (frame) {
+        // The frame's velocity and apparent force at the end of the step
+        // (it does not rotate, so body and inertial axes agree).
+        const BodyState f = frame->motion->state_at(time + flow.dt);
+        const Vec3 a = f.attitude * Vec3(f.acceleration.head<3>());
+        solver.set_frame_velocity(f.inertial_velocity());
+        solver.set_body_force([a](const Vec3&) { return Vec3(-a); });
+      }
       last = solver.step(flow.dt);
       time += flow.pimple.steady ? 1.0 : flow.dt;
       outer_total += flow.pimple.steady ? 1 : flow.pimple.outer_iterations;
@@ -300,6 +333,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
           sphere_fv = fv;
           sphere_forces = true;
         }
+      }
+      if (options.force_history) {
+        Vec3 fp, fv;
+        solver.patch_force(force_patch, fp, fv);
+        options.force_history->emplace_back(time, fp + fv);
       }
       if (sphere) {
         if (!sphere_forces)  // a body patch of another type than wall

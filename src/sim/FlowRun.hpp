@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/Communicator.hpp"
@@ -28,6 +29,10 @@ struct FlowRunOptions {
   /// Overset connectivity of the grids (several grids or overset patches);
   /// the grids are then solved as one composite mesh.
   const CaseAssembly* assembly = nullptr;
+  /// When set, receives (time, total wall force [N] of `force_patch`) after
+  /// every step: what a comparison of two runs needs (frame-comparison).
+  std::vector<std::pair<Real, Vec3>>* force_history = nullptr;
+  std::string force_patch;
 };
 
 /// Solves the flow of `flow` on `grids` and returns the summary's flow part.

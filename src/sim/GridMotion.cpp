@@ -46,10 +46,12 @@ GridMotion read_grid_motion(const CaseSection& m, const Vec3& translation) {
       throw InputError(m.where("rotation_axis") + ": " + m.path() +
                        ".rotation_axis: must not be zero when the grid rotates");
     }
+    out.rotates = spec.rotation_amplitude != 0;
     out.motion = std::make_shared<HarmonicMotion>(spec);
   } else {
     start.velocity << m.required<Vec3>("velocity"),
         m.optional<Vec3>("angular_velocity_deg", Vec3::Zero()) * deg;
+    out.rotates = start.velocity.tail<3>().norm() > 0;
     out.motion = std::make_shared<ConstantVelocityMotion>(0.0, start);
   }
   m.finish();

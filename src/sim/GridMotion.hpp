@@ -32,6 +32,7 @@ struct GridMotion {
   std::string type;
   Vec3 centre = Vec3::Zero();  ///< c0, the body reference point at t = 0
   std::shared_ptr<const PrescribedMotion> motion;
+  bool rotates = false;  ///< a rotation amplitude or angular velocity was given
 
   /// D(t): where the motion has carried points placed at t = 0.
   RigidTransform displacement(Real time) const;

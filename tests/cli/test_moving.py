@@ -1,7 +1,8 @@
 """Moving grids through the command (issue 5): a uniform stream kept to
 round-off on an oscillating, turning grid (on 1 and 2 ranks), a vortex that
-stays where the fluid puts it while the grid slides under it, and clear
-errors for what moving grids do not do yet."""
+stays where the fluid puts it while the grid slides under it, Dutsch's
+oscillating cylinder against its translating frame, and clear errors for
+what moving grids do not do yet."""
 import json
 import pathlib
 import shutil
@@ -108,6 +109,22 @@ class MovingGridTest(unittest.TestCase):
         self.assertLess(abs(sliding[0] - fixed[0]), 0.5 * h, (fixed, sliding))
         self.assertLess(abs(sliding[1] - fixed[1]), 0.5 * h, (fixed, sliding))
 
+    def test_oscillating_cylinder_matches_its_translating_frame(self):
+        # Dutsch's cylinder (Re 100, KC 5), coarse, one period: the O-grid
+        # moving through still fluid, and fixed in the frame that moves with
+        # it. Their wall forces must agree to the issue's 2 % of the force
+        # amplitude (1.3e-4 when this was written; 0.11 without the frame's
+        # apparent force, so the comparison does see the physics).
+        out = self.tmp / "osc"
+        r = run("run", SOURCE / "cases/verification/oscillating-cylinder.yaml", "--out", out,
+                "--set", "grids.cylinder.generator.n_around=48", "--set", "time.steps=125",
+                "--set", "time.dt=0.04", "--set", "verification.analysis_start=0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        self.assertLessEqual(flow["force_rms_error"], 0.02, flow)
+        self.assertTrue((out / "frame" / "history.csv").exists())
+        self.assertAlmostEqual(flow["motion"]["position"][0], 0.0, delta=1e-9)  # x(5 s) = -A sin 2 pi
+
     def test_what_moving_grids_do_not_do_yet_is_refused(self):
         r = run("run", SOURCE / "cases/verification/uniform-flow-overset.yaml", "--out", self.tmp / "o",
                 "--set", "grids.patch.motion={type: harmonic, frequency: 1.0, amplitude: [0.1, 0, 0]}")
@@ -135,6 +152,13 @@ class MovingGridTest(unittest.TestCase):
         r = run("run", profiled, "--out", self.tmp / "p")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("inlet profile is a function of position", r.stderr)
+        r = run("run", FREESTREAM, "--out", self.tmp / "c", "--set", "verification.type=frame-comparison")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("rotates, and a frame only translates", r.stderr)
+        r = run("run", FREESTREAM, "--out", self.tmp / "r",
+                "--set", "flow.frame={type: harmonic, frequency: 1.0, rotation_amplitude_deg: 5}")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("a frame of reference only translates", r.stderr)
         r = run("run", FREESTREAM, "--out", self.tmp / "f", "--set", "grids.box.motion.frequency=0")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("frequency", r.stderr)

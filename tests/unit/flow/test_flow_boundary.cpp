@@ -114,6 +114,18 @@ TEST(FlowBoundary, FarFieldOnAMovingGridSwitchesByTheRelativeFlux) {
   EXPECT_TRUE(still->fixes_pressure());
 }
 
+TEST(FlowBoundary, FarFieldInATranslatingFrameSeesTheStreamRelativeToIt) {
+  // Still fluid seen from a frame moving at −2 m/s along x: the stream
+  // (2, 0, 0) enters through x_min.
+  OneCell c;
+  const Index p = c.mesh.topology.find_patch("x_min");
+  auto far = make_flow_boundary("far-field", std::nullopt, std::nullopt, Vec3::Zero(), "test");
+  c.state.frame_velocity = Vec3(-2, 0, 0);
+  far->update(c.g, p, c.state);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].internal[0], 0.0);
+  EXPECT_EQ(c.state.velocity[0].bcs[p].value[0], 2.0);
+}
+
 TEST(FlowBoundary, OutletFixesPressure) {
   OneCell c;
   const Index p = c.mesh.topology.find_patch("x_min");
