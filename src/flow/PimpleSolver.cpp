@@ -695,9 +695,12 @@ void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Re
       m_old_flux[f] += ub.dot(change);
     }
   }
-  // The least-squares matrices turn with the cells.
-  m_ls = make_least_squares_weights(g);
-  m_pressure_ls = make_least_squares_weights(g, m_pressure_ls.use_patch);
+  // The least-squares matrices turn with the cells (they are built from the
+  // d_f vectors, which a translation leaves exactly as they were).
+  if (step.rotation.coeffs() != Eigen::Quaterniond::Identity().coeffs()) {
+    m_ls = make_least_squares_weights(g);
+    m_pressure_ls = make_least_squares_weights(g, m_pressure_ls.use_patch);
+  }
   if (m_swept.empty())
     m_swept.assign(static_cast<std::size_t>(g.n_faces), 0.0);
   for (Index f = 0; f < g.n_faces; ++f)
