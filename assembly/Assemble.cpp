@@ -409,17 +409,48 @@ class Assembler {
         const Index first = static_cast<Index>(out.donors.size());
         stencil.assign(1, geo.cell_centre[d]);
         out.donors.push_back(donor);
-        for (Index nb : o.locator->neighbours(d)) {
-          if (o.status[nb] == CellStatus::field) {
-            stencil.push_back(geo.cell_centre[nb]);
-            out.donors.push_back(CellRef{donor.grid, nb});
+        const std::size_t linear_size = [&] {
+          for (Index nb : o.locator->neighbours(d)) {
+            if (o.status[nb] == CellStatus::field) {
+              stencil.push_back(geo.cell_centre[nb]);
+              out.donors.push_back(CellRef{donor.grid, nb});
+            }
           }
-        }
+          return stencil.size();
+        }();
         // Weights are invariant under rigid motion: compute them in the
         // donor grid's frame, where its centres already are.
-        weights.resize(stencil.size());
-        const InterpolationMethod method = interpolation_weights(
-            o.inverse.apply_to_point(w.centre[c]), stencil, m_options, weights);
+        const Vec3 at = o.inverse.apply_to_point(w.centre[c]);
+        InterpolationMethod method = InterpolationMethod::linear;
+        bool quadratic = false;
+        if (m_options.interpolation_degree >= 2) {
+          // The second layer: field neighbours of the first, each once.
+          for (std::size_t k = 1; k < linear_size; ++k) {
+            for (Index nb : o.locator->neighbours(static_cast<Index>(out.donors[first + k].cell))) {
+              if (nb == d || o.status[nb] != CellStatus::field)
+                continue;
+              bool seen = false;
+              for (std::size_t q = first; q < out.donors.size() && !seen; ++q)
+                seen = out.donors[q].cell == nb;
+              if (!seen) {
+                stencil.push_back(geo.cell_centre[nb]);
+                out.donors.push_back(CellRef{donor.grid, nb});
+              }
+            }
+          }
+          weights.resize(stencil.size());
+          quadratic = quadratic_interpolation_weights(at, stencil, m_options, weights);
+          if (quadratic) {
+            method = InterpolationMethod::quadratic;
+          } else {
+            stencil.resize(linear_size);
+            out.donors.resize(first + linear_size);
+          }
+        }
+        if (!quadratic) {
+          weights.resize(stencil.size());
+          method = interpolation_weights(at, stencil, m_options, weights);
+        }
         out.weights.insert(out.weights.end(), weights.begin(), weights.end());
         out.donor_offsets.push_back(first + static_cast<Index>(stencil.size()));
         out.methods.push_back(method);

@@ -30,6 +30,13 @@ struct AssemblyOptions {
   /// Linear fits whose scaled normal matrix has a condition number above this
   /// fall back to inverse distance weights.
   Real max_condition = 1e8;
+  /// Polynomial degree of the least-squares interpolation: 1 fits a + g·x
+  /// over the donor and its face neighbours; 2 fits a full quadratic over
+  /// the donor and two layers of its neighbours (exact for quadratics, one
+  /// order more), falling back to degree 1 where the fit is poor. Minimal
+  /// overlaps amplify interpolation errors (Chesshire & Henshaw 1990), which
+  /// is why the higher degree exists.
+  int interpolation_degree = 1;
 };
 
 }  // namespace oversea

@@ -82,4 +82,57 @@ InterpolationMethod interpolation_weights(const Vec3& receptor, std::span<const 
   return InterpolationMethod::inverse_distance;
 }
 
+bool quadratic_interpolation_weights(const Vec3& receptor, std::span<const Vec3> stencil,
+                                     const AssemblyOptions& options, std::span<Real> weights) {
+  using Basis = Eigen::Matrix<Real, 10, 1>;
+  using Normal = Eigen::Matrix<Real, 10, 10>;
+  const std::size_t n = stencil.size();
+  Real h = 0;
+  for (const Vec3& x : stencil)
+    h = std::max(h, (x - receptor).norm());
+  if (n < 6 || h == 0)
+    return false;
+  // 1, x, y, z, x², y², z², xy, xz, yz in coordinates scaled by h.
+  auto basis = [&](const Vec3& point) {
+    const Vec3 x = (point - receptor) / h;
+    Basis b;
+    b << 1.0, x.x(), x.y(), x.z(), x.x() * x.x(), x.y() * x.y(), x.z() * x.z(), x.x() * x.y(),
+        x.x() * x.z(), x.y() * x.z();
+    return b;
+  };
+  auto weight_of = [](const Basis& b) { return 1.0 / (b.segment<3>(1).squaredNorm() + 0.01); };
+  Normal normal = Normal::Zero();
+  for (const Vec3& x : stencil) {
+    const Basis b = basis(x);
+    normal += weight_of(b) * b * b.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Normal> eigen(normal);
+  const Basis lambda = eigen.eigenvalues();
+  const Real lambda_max = lambda.maxCoeff();
+  const Real drop = 1e-12 * lambda_max;
+  Real lambda_min_kept = lambda_max;
+  Normal pinv = Normal::Zero();
+  for (int k = 0; k < 10; ++k) {
+    if (lambda[k] <= drop)
+      continue;
+    lambda_min_kept = std::min(lambda_min_kept, lambda[k]);
+    pinv += eigen.eigenvectors().col(k) * eigen.eigenvectors().col(k).transpose() / lambda[k];
+  }
+  if (lambda_max / lambda_min_kept > options.max_condition)
+    return false;
+  const Basis first = pinv.row(0).transpose();
+  Basis moments = Basis::Zero();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Basis b = basis(stencil[i]);
+    weights[i] = weight_of(b) * first.dot(b);
+    moments += weights[i] * b;
+    if (weights[i] < options.min_weight || weights[i] > options.max_weight)
+      return false;
+  }
+  // Exact for every quadratic: the weighted moments are those of the receptor.
+  Basis exact = Basis::Zero();
+  exact[0] = 1.0;
+  return (moments - exact).norm() <= 1e-9;
+}
+
 }  // namespace oversea

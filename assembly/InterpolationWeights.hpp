@@ -13,13 +13,21 @@ namespace oversea {
 
 /// How a receptor's weights were computed.
 enum class InterpolationMethod : std::uint8_t {
-  linear,           ///< least-squares linear: exact for constant and linear fields
-  inverse_distance  ///< bounded fallback: exact for constants only
+  linear,            ///< least-squares linear: exact for constant and linear fields
+  inverse_distance,  ///< bounded fallback: exact for constants only
+  quadratic          ///< least-squares quadratic: exact for quadratic fields
 };
 
 /// Lower-case name of a method, for messages.
 inline std::string_view to_string(InterpolationMethod method) {
-  return method == InterpolationMethod::linear ? "linear" : "inverse-distance";
+  switch (method) {
+    case InterpolationMethod::linear:
+      return "linear";
+    case InterpolationMethod::quadratic:
+      return "quadratic";
+    default:
+      return "inverse-distance";
+  }
 }
 
 /// Fills `weights` (same size as `stencil`) so that f(receptor) ≈ Σ w_i f(x_i),
@@ -31,5 +39,13 @@ inline std::string_view to_string(InterpolationMethod method) {
 /// points), or has a weight outside [min_weight, max_weight].
 InterpolationMethod interpolation_weights(const Vec3& receptor, std::span<const Vec3> stencil,
                                           const AssemblyOptions& options, std::span<Real> weights);
+
+/// The least-squares quadratic fit f ≈ a + g·x + ½xᵀHx (x = point − receptor)
+/// over `stencil`, with the same weighting, dropped flat directions and
+/// checks as the linear fit, the check being exactness for quadratics.
+/// Returns false (weights unspecified) when the fit fails a check; the
+/// caller then falls back to interpolation_weights().
+bool quadratic_interpolation_weights(const Vec3& receptor, std::span<const Vec3> stencil,
+                                     const AssemblyOptions& options, std::span<Real> weights);
 
 }  // namespace oversea

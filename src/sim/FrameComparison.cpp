@@ -71,6 +71,12 @@ Json run_frame_comparison(std::vector<ComponentGrid> grids, const FlowCase& flow
   const Json frame = run_flow(std::move(fixed), in_frame, frame_options, frame_out, comm, log);
 
   const Real t_start = flow.verification->analysis_start;
+  if (moving_forces.empty() || moving_forces.back().first < t_start) {
+    // A short run (CI's two steps) ends before the window: no figure.
+    log.warn("frame comparison: the run ends before verification.analysis_start = " +
+             std::to_string(t_start) + " s; no force_rms_error");
+    return j;
+  }
   const Real error = force_rms_error(moving_forces, frame_forces, t_start);
   j["force_rms_error"] = error;
   Json f = Json::object();

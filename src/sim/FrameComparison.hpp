@@ -28,7 +28,8 @@ Real force_rms_error(const std::vector<std::pair<Real, Vec3>>& a,
 
 /// Runs the moving grid (outputs in `out`) and the frame run (in
 /// out/frame/), and returns the moving run's flow summary with
-/// `force_rms_error`, `force_amplitude` and `frame_run` added. Throws
+/// `force_rms_error` (left out, with a warning, when the run ends before
+/// verification.analysis_start) and `frame_run` added. Throws
 /// InputError unless the case is one grid with a translating motion.
 /// Collective.
 Json run_frame_comparison(std::vector<ComponentGrid> grids, const FlowCase& flow,

@@ -95,5 +95,56 @@ TEST(InterpolationWeights, CollinearOrExtrapolatingStencilFallsBackToInverseDist
   EXPECT_EQ(interpolation_weights(Vec3(0.5, 0.4, 0), square, {}, v), InterpolationMethod::linear);
 }
 
+Real quadratic(const Vec3& x) {
+  return linear(x) + 0.4 * x.x() * x.x() - 0.25 * x.y() * x.y() + 0.6 * x.x() * x.y() +
+         0.3 * x.z() * x.z() - 0.2 * x.x() * x.z() + 0.1 * x.y() * x.z();
+}
+
+// The donor, its face neighbours and theirs on a unit lattice (a diamond of
+// 25 points in 3-D, 13 in a 2-D plane).
+std::vector<Vec3> two_rings(bool flat) {
+  std::vector<Vec3> s;
+  for (int i = -2; i <= 2; ++i)
+    for (int j = -2; j <= 2; ++j)
+      for (int k = flat ? 0 : -2; k <= (flat ? 0 : 2); ++k)
+        if (std::abs(i) + std::abs(j) + std::abs(k) <= 2)
+          s.emplace_back(0.1 * i, 0.1 * j, flat ? 0.005 : 0.1 * k);
+  return s;
+}
+
+TEST(InterpolationWeights, QuadraticFitReproducesQuadraticsIn3DAnd2D) {
+  for (bool flat : {false, true}) {
+    const std::vector<Vec3> stencil = two_rings(flat);
+    const Vec3 receptor(0.03, -0.04, flat ? 0.005 : 0.02);
+    std::vector<Real> w(stencil.size());
+    ASSERT_TRUE(quadratic_interpolation_weights(receptor, stencil, {}, w)) << flat;
+    Real f = 0;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      f += w[i] * quadratic(stencil[i]);
+    EXPECT_NEAR(f, quadratic(receptor), 1e-12) << flat;
+    // The linear fit on the same points is not exact for it.
+    EXPECT_EQ(interpolation_weights(receptor, stencil, {}, w), InterpolationMethod::linear);
+    Real g = 0;
+    for (std::size_t i = 0; i < w.size(); ++i)
+      g += w[i] * quadratic(stencil[i]);
+    EXPECT_GT(std::abs(g - quadratic(receptor)), 1e-4) << flat;
+  }
+}
+
+TEST(InterpolationWeights, QuadraticFitRefusesTooFewOrDegeneratePoints) {
+  const std::vector<Vec3> five = {{0, 0, 0}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  std::vector<Real> w(five.size());
+  EXPECT_FALSE(quadratic_interpolation_weights(Vec3(0.2, 0.1, 0), five, {}, w));
+  // A plus sign of 9 points cannot fit the xy term: the fit is not exact.
+  std::vector<Vec3> plus;
+  for (int i = -2; i <= 2; ++i) {
+    plus.emplace_back(0.1 * i, 0, 0);
+    if (i != 0)
+      plus.emplace_back(0, 0.1 * i, 0);
+  }
+  std::vector<Real> v(plus.size());
+  EXPECT_FALSE(quadratic_interpolation_weights(Vec3(0.03, 0.02, 0), plus, {}, v));
+}
+
 }  // namespace
 }  // namespace oversea
