@@ -92,8 +92,15 @@ void PimpleSolver::set_overset(OversetRows rows) {
   m_overset = std::move(rows);
   if (m_overset.role.empty())
     return;
-  // The reference cell must be solved by the flow equations: the lowest
-  // global id among field cells.
+  choose_reference_cell();
+  for (int i = 0; i < 3; ++i) {
+    interpolate_receptors(m_overset, m_state.velocity[i].cells);
+    m_old[i] = m_old_old[i] = m_state.velocity[i].cells;
+  }
+}
+
+void PimpleSolver::choose_reference_cell() {
+  // The reference cell must be solved by the flow equations.
   GlobalIndex mine = std::numeric_limits<GlobalIndex>::max();
   for (Index c = 0; c < m_geometry.n_owned_cells; ++c) {
     if (m_overset.is_field(c))
@@ -105,10 +112,58 @@ void PimpleSolver::set_overset(OversetRows rows) {
     if (static_cast<double>(m_mesh.topology.cell_global_ids[c]) == lowest)
       m_reference_cell = c;
   }
+}
+
+Index PimpleSolver::reconnect(OversetRows rows, const OversetRows& uncovered) {
+  const FvGeometry& g = m_geometry;
+  if (rows.role.size() != static_cast<std::size_t>(g.n_cells) ||
+      m_overset.role.size() != rows.role.size())
+    throw std::logic_error("PimpleSolver::reconnect: roles for another mesh, or no overset yet");
+  std::vector<char> revived(static_cast<std::size_t>(g.n_cells), 0);
+  for (Index c = 0; c < g.n_cells; ++c)
+    revived[c] = m_overset.role[c] == OversetRole::hole && rows.role[c] != OversetRole::hole;
+  m_overset = std::move(rows);
+  choose_reference_cell();
+  Index n_revived = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    n_revived += revived[c];
+  // Uncovered field cells first: receptors may take them as donors.
+  auto fill = [&](std::vector<Real>& x) {
+    interpolate_selected(uncovered, revived, x);
+    exchange(x);
+    interpolate_selected(m_overset, revived, x);
+    exchange(x);
+  };
+  // The two levels the next step reads: the current one becomes its old
+  // level, m_old its level before (step() shifts them).
   for (int i = 0; i < 3; ++i) {
+    fill(m_state.velocity[i].cells);
+    fill(m_old[i]);
     interpolate_receptors(m_overset, m_state.velocity[i].cells);
-    m_old[i] = m_old_old[i] = m_state.velocity[i].cells;
+    exchange(m_state.velocity[i].cells);
   }
+  fill(m_state.pressure.cells);
+  // A revived cell's faces carried fluxes of no flow; both levels the next
+  // step's time correction reads (the current one becomes the old one) are
+  // set to the face velocity's flux.
+  auto face_flux = [&](const std::array<std::vector<Real>, 3>& u, Index f) {
+    Vec3 uf;
+    for (int i = 0; i < 3; ++i) {
+      uf[i] = f < g.n_internal_faces ? face_interpolate(g, u[i], f) : u[i][g.owner[f]];
+    }
+    return uf.dot(g.area[f]);
+  };
+  std::array<std::vector<Real>, 3> current;
+  for (int i = 0; i < 3; ++i)
+    current[i] = m_state.velocity[i].cells;
+  for (Index f = 0; f < g.n_faces; ++f) {
+    const bool touched = revived[g.owner[f]] || (f < g.n_internal_faces && revived[g.neighbour[f]]);
+    if (!touched)
+      continue;
+    m_state.flux[f] = face_flux(current, f);
+    m_old_flux[f] = face_flux(m_old, f);
+  }
+  return n_revived;
 }
 
 void PimpleSolver::impose_overset(const std::vector<Real>& x, FaceMatrix& m) const {

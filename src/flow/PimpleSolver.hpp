@@ -68,6 +68,17 @@ class PimpleSolver {
   /// overset_pattern(rows). The pressure reference, if the case needs one,
   /// moves to a field cell.
   void set_overset(OversetRows rows);
+  /// New overset coupling after the grids have moved (re-assembly), from the
+  /// next step on: like set_overset(), but the earlier time levels stay.
+  /// Cells that were holes and now are not have no history of their own:
+  /// at every time level they take their donors' values, receptors from
+  /// their rows, newly uncovered field cells from `uncovered` (the same
+  /// stencil form: its receptors are those cells, its donors any non-hole
+  /// cells at hand), and the fluxes through their faces become the face
+  /// velocity's, so the Rhie–Chow time correction starts from zero there.
+  /// The matrices given to the solvers must carry overset_pattern(rows).
+  /// Returns the number of owned cells so revived (this rank).
+  Index reconnect(OversetRows rows, const OversetRows& uncovered);
   const OversetRows& overset() const { return m_overset; }
   /// Each grid's fringe mass balance after the last outer iteration (empty
   /// for a single grid).
@@ -141,6 +152,8 @@ class PimpleSolver {
   std::vector<ZoneMassBalance> m_fringe_balance;
 
   void update_boundaries();
+  /// The lowest global id among field cells holds the pressure level.
+  void choose_reference_cell();
   void impose_overset(const std::vector<Real>& x, FaceMatrix& m) const;
   /// Throws NumericalError on every rank when a value is not finite or a
   /// speed exceeds the limit, naming the field, the cell and where it is.

@@ -56,6 +56,18 @@ void interpolate_receptors(const OversetRows& rows, std::vector<Real>& x) {
   }
 }
 
+void interpolate_selected(const OversetRows& rows, const std::vector<char>& selected,
+                          std::vector<Real>& x) {
+  for (std::size_t i = 0; i < rows.receptors.size(); ++i) {
+    if (!selected[rows.receptors[i]])
+      continue;
+    Real v = 0;
+    for (Index k = rows.donor_offsets[i]; k < rows.donor_offsets[i + 1]; ++k)
+      v += rows.weights[k] * x[rows.donors[k]];
+    x[rows.receptors[i]] = v;
+  }
+}
+
 void interpolate_receptors(const OversetRows& rows, std::vector<Vec3>& x) {
   for (std::size_t i = 0; i < rows.receptors.size(); ++i) {
     Vec3 v = Vec3::Zero();

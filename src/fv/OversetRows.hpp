@@ -50,6 +50,11 @@ void impose_overset_rows(const OversetRows& rows, const std::vector<Real>& x_cur
 /// Sets every receptor value to its donors' interpolation (explicitly, for
 /// fields corrected outside a linear solve).
 void interpolate_receptors(const OversetRows& rows, std::vector<Real>& x);
+/// Sets the value of each receptor r with selected[r] set to its donors'
+/// interpolation, in the order of `rows` (cells given values before they
+/// join a system: newly uncovered holes).
+void interpolate_selected(const OversetRows& rows, const std::vector<char>& selected,
+                          std::vector<Real>& x);
 /// The same for a vector per cell (gradients: a receptor's own stencil
 /// reaches holes and boundary closures, its donors' does not).
 void interpolate_receptors(const OversetRows& rows, std::vector<Vec3>& x);

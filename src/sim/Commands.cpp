@@ -242,6 +242,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       options.checkpoint_interval = header.checkpoint_interval;
       options.restart_from = args.restart;
       options.assembly = assembly.get();
+      options.assembly_options = assembly_options;
       if (flow->verification && flow->verification->type == "frame-comparison")
         summary["flow"] = run_frame_comparison(std::move(grids), *flow, options, out, comm, log);
       else

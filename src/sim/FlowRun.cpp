@@ -16,6 +16,7 @@
 #include "sim/FlowCheckpoint.hpp"
 #include "sim/GhiaComparison.hpp"
 #include "sim/GridFlow.hpp"
+#include "sim/MovingOverset.hpp"
 #include "sim/OversetSystem.hpp"
 #include "sim/VtkWriter.hpp"
 
@@ -31,7 +32,7 @@ std::string fixed(double v, int precision = 6) {
 
 // Writes the flow fields of the owned cells of one grid.
 void write_fields(const std::filesystem::path& dir, const std::string& name,
-                  const ComponentGrid& grid, const LocalMesh& local, const FlowState& state,
+                  const std::vector<Vec3>& points, const LocalMesh& local, const FlowState& state,
                   const OversetRows& overset, const Communicator& comm, PvdCollection& series,
                   double time, int index) {
   const MeshTopology& t = local.topology;
@@ -54,7 +55,6 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
     }
     fields.add_scalar("iblank", std::move(iblank));
   }
-  const auto points = transform_points(t.points, grid.transform);
   const std::string stem = name + "_" + std::to_string(index);
   std::string file;
   if (comm.size() == 1) {
@@ -94,14 +94,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
     }
   }
-  // A grid moving with a prescribed motion: one grid for now, since moving
-  // overset grids need their assembly redone every step (issue 5).
+  // Grids moving with a prescribed motion: alone, or in an overset case,
+  // assembled again every step.
+  bool moving_overset = false;
   for (const ComponentGrid& g : grids) {
-    if (g.motion && options.assembly) {
-      throw InputError("grid '" + g.name +
-                       "': motion: a moving grid in an overset case needs the assembly redone "
-                       "every step, which is not there yet; a single moving grid runs");
-    }
+    moving_overset = moving_overset || (g.motion && options.assembly);
     for (std::size_t p = 0; p < g.patches.size() && g.motion; ++p) {
       if (g.patches[p].parabolic_span) {
         throw InputError("grid '" + g.name + "', patch '" + g.topology.patches[p].name +
@@ -125,16 +122,32 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   // An overset case is solved on the grids joined into one mesh, coupled by
   // the receptor rows.
   std::optional<CompositeGrid> composite;
+  // Each grid's motion (or null), and each patch's (the patches of a
+  // composite are its grids' in order).
+  std::vector<const GridMotion*> grid_motion, patch_motion;
+  for (const ComponentGrid& g : grids) {
+    grid_motion.push_back(g.motion ? &*g.motion : nullptr);
+    patch_motion.insert(patch_motion.end(), g.patches.size(), grid_motion.back());
+  }
+  std::vector<std::vector<Index>> moving_ghosts;
   if (options.assembly) {
     composite = combine_grids(grids);
-    grids.clear();
+    // Moving grids are assembled again every step, from their whole meshes.
+    if (!moving_overset)
+      grids.clear();
+    if (moving_overset && comm.size() > 1) {
+      moving_ghosts = overlap_ghosts(*composite, composite_cell_ranks(*composite, comm.size()),
+                                     comm.size(), grid_motion, flow.dt * flow.steps, flow.dt,
+                                     options.assembly_options.interpolation_degree + 1);
+    }
   }
   ComponentGrid& grid = composite ? composite->grid : grids.front();
   // From here on the rank's part is all there is: the whole grid (as large
   // again as the part on one rank) is freed before the solver is built.
   LocalMesh part = composite ? partition_composite(*composite, options.assembly->connectivity,
-                                                   comm.size(), comm.rank())
+                                                   comm.size(), comm.rank(), moving_ghosts)
                              : partition_grid(grid, comm);
+  moving_ghosts.clear();
   OversetRows rows;
   if (composite) {
     rows = overset_rows(options.assembly->connectivity, composite->cell_offset, part);
@@ -148,19 +161,21 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   // The walls of a moving grid move with it: each face centroid is the
   // material point that was there at t = 0.
   BoundaryOverride moving_walls;
-  if (motion) {
+  if (motion || moving_overset) {
     for (std::size_t p = 0; p < grid.patches.size(); ++p) {
-      if (grid.patches[p].type == "wall" && grid.patches[p].velocity) {
-        throw InputError("grid '" + grid.name + "', patch '" + part.topology.patches[p].name +
+      if (patch_motion[p] && grid.patches[p].type == "wall" && grid.patches[p].velocity) {
+        throw InputError("grid '" + (composite ? std::string("") : grid.name + "', patch '") +
+                         part.topology.patches[p].name +
                          "': a wall of a moving grid moves with it; remove its velocity");
       }
     }
-    moving_walls = [&grid, motion](const LocalMesh& mesh,
-                                   Index p) -> std::unique_ptr<FlowBoundary> {
-      if (grid.patches[p].type != "wall")
+    moving_walls = [&grid, &patch_motion](const LocalMesh& mesh,
+                                          Index p) -> std::unique_ptr<FlowBoundary> {
+      const GridMotion* m = patch_motion[static_cast<std::size_t>(p)];
+      if (!m || grid.patches[p].type != "wall")
         return nullptr;
       return make_prescribed_velocity_boundary(
-          mesh, p, [motion](const Vec3& x0, Real t) { return motion->point_velocity(x0, t); });
+          mesh, p, [m](const Vec3& x0, Real t) { return m->point_velocity(x0, t); });
     };
   }
   const RigidTransform placement = grid.transform;  // at t = 0
@@ -178,6 +193,16 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   GridFlow flow_solver(grid, std::move(part), in_frame, comm, log, moving_walls, std::move(rows));
   PimpleSolver& solver = flow_solver.solver();
   const LocalMesh& local = flow_solver.local();
+  std::optional<MovingOverset> mover;
+  if (moving_overset) {
+    mover.emplace(options.assembly->descriptors, options.assembly->connectivity,
+                  composite->cell_offset, grid_motion, options.assembly_options, local,
+                  solver.overset().zone);
+  }
+  // Where the local mesh's points are at a time, for the VTK files.
+  auto points_at = [&](Real t) {
+    return mover ? mover->points_at(t) : transform_points(local.topology.points, grid.transform);
+  };
 
   Index force_patch = -1;
   if (options.force_history) {
@@ -222,6 +247,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   const bool overset = !solver.overset().role.empty();
   if (overset)
     history_header << ",fringe_imbalance";
+  if (mover)
+    history_header << ",orphans,receptors,revived_cells,assembly_s";
   history_header << "\n";
 
   log.info("flow: " + std::string(flow.pimple.steady ? "steady SIMPLE" : "transient PIMPLE") +
@@ -291,10 +318,30 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   }
   FlowState last_good = solver.state();
   double last_good_time = 0;
+  Index max_orphans = 0;
+  std::int64_t max_revived = 0;
+  Real max_continuity = 0, assembly_seconds = 0;
   try {
     for (step = first_step; step <= flow.steps; ++step) {
       last_good = solver.state();
       last_good_time = time;
+      OversetUpdate update;
+      std::int64_t revived = 0;
+      if (mover) {
+        // The moving grids go where their motions are at the end of the
+        // step, and the grids are assembled again there.
+        mover->move(solver, time, time + flow.dt);
+        try {
+          update = mover->reassemble(time + flow.dt, solver.geometry(), solver.overset());
+        } catch (const InputError& e) {
+          throw NumericalError(std::string("overset assembly where the grids are at t = ") +
+                               fixed(time + flow.dt) + ": " + e.what());
+        }
+        revived = flow_solver.reconnect(std::move(update.rows), update.uncovered);
+        max_orphans = std::max(max_orphans, update.orphans);
+        max_revived = std::max(max_revived, revived);
+        assembly_seconds += comm.max(update.seconds);
+      }
       if (motion) {
         // The grid goes where the motion is at the end of the step; the
         // faces' swept volumes give the mesh-motion fluxes.
@@ -348,7 +395,12 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
       if (overset)
         history << ',' << last.fringe_imbalance;
+      if (mover) {
+        history << ',' << update.orphans << ',' << update.receptors << ',' << revived << ','
+                << comm.max(update.seconds);
+      }
       history << "\n";
+      max_continuity = std::max(max_continuity, last.continuity_error);
       const Real worst = std::max({last.velocity_residual[0], last.velocity_residual[1],
                                    last.velocity_residual[2], last.pressure_residual});
       if (step == 1 || step % 10 == 0 || step == flow.steps) {
@@ -376,8 +428,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         }
       }
       if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
-        write_fields(out.vtk(), grid.name, grid, local, solver.state(), solver.overset(), comm,
-                     series, time, step);
+        write_fields(out.vtk(), grid.name, points_at(time), local, solver.state(), solver.overset(),
+                     comm, series, time, step);
       }
       if (comm.rank() == 0 && (step % 20 == 0))
         write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
@@ -396,8 +448,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     if (comm.rank() == 0)
       write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
     PvdCollection last_series;
-    write_fields(out.vtk(), grid.name + "_last_good", grid, local, last_good, solver.overset(),
-                 comm, last_series, last_good_time, step - 1);
+    write_fields(out.vtk(), grid.name + "_last_good", points_at(last_good_time), local, last_good,
+                 solver.overset(), comm, last_series, last_good_time, step - 1);
     throw NumericalError(std::string(e.what()) + " at step " + std::to_string(step) + " (t = " +
                          fixed(time) + "); the last good fields (step " + std::to_string(step - 1) +
                          ") are in " + (out.vtk() / (grid.name + "_last_good_flow.pvd")).string());
@@ -408,8 +460,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
   checkpoint(std::min(step, flow.steps));
   if (write_vtk)
-    write_fields(out.vtk(), grid.name, grid, local, solver.state(), solver.overset(), comm, series,
-                 time, std::min(step, flow.steps));
+    write_fields(out.vtk(), grid.name, points_at(time), local, solver.state(), solver.overset(),
+                 comm, series, time, std::min(step, flow.steps));
 
   Json j = Json::object();
   j["solver"] = flow.pimple.steady ? "SIMPLE" : "PIMPLE";
@@ -420,6 +472,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   j["final_residual_v"] = last.velocity_residual[1];
   j["final_residual_p"] = last.pressure_residual;
   j["final_continuity_error"] = last.continuity_error;
+  j["max_continuity_error"] = max_continuity;
   if (overset) {
     // Net flux through each grid's fringe over the flux through it: mass the
     // interpolation makes or loses between grids (fv/FringeBalance.hpp).
@@ -437,14 +490,29 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     }
     j["fringe_mass_balance"] = fringe;
   }
-  if (motion) {
-    // Where the motion has taken the grid's body at the end: its reference
-    // point and attitude (the seed's Euler angles).
-    const BodyState body = motion->motion->state_at(time);
+  if (mover) {
+    // Re-assembly every step: the worst it met and what it cost.
+    const int steps_run = std::max(1, std::min(step, flow.steps) - first_step + 1);
+    j["max_orphans"] = static_cast<long long>(max_orphans);
+    j["max_revived_cells"] = static_cast<long long>(max_revived);
+    j["assembly_s_per_step"] = assembly_seconds / steps_run;
+  }
+  const GridMotion* first_motion = motion ? &*motion : nullptr;
+  std::string moving_grid;
+  for (std::size_t g = 0; mover && g < grid_motion.size() && !first_motion; ++g) {
+    first_motion = grid_motion[g];
+    moving_grid = options.assembly->descriptors[g].name;
+  }
+  if (first_motion) {
+    // Where the motion has taken the (first moving) grid's body at the end:
+    // its reference point and attitude (the seed's Euler angles).
+    const BodyState body = first_motion->motion->state_at(time);
     const EulerAngles e = body.euler();
     const Real deg = 180.0 / std::numbers::pi;
     Json m = Json::object();
-    m["type"] = motion->type;
+    m["type"] = first_motion->type;
+    if (!moving_grid.empty())
+      m["grid"] = moving_grid;
     Json position = Json::array();
     for (int k = 0; k < 3; ++k)
       position.push_back(body.position[k]);

@@ -1,7 +1,7 @@
 #pragma once
-// `oversea run` with a flow: the time loop over one grid (overset coupling of
-// several grids arrives with the assembly issue), with monitors, history.csv,
-// VTK fields and the case's figures of merit.
+// `oversea run` with a flow: the time loop over one grid or over the
+// composite mesh of an overset case (its grids fixed or moving), with
+// monitors, history.csv, VTK fields and the case's figures of merit.
 
 #include <filesystem>
 #include <optional>
@@ -29,6 +29,8 @@ struct FlowRunOptions {
   /// Overset connectivity of the grids (several grids or overset patches);
   /// the grids are then solved as one composite mesh.
   const CaseAssembly* assembly = nullptr;
+  /// The case's assembly options: moving grids are assembled again each step.
+  AssemblyOptions assembly_options;
   /// When set, receives (time, total wall force [N] of `force_patch`) after
   /// every step: what a comparison of two runs needs (frame-comparison).
   std::vector<std::pair<Real, Vec3>>* force_history = nullptr;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/Error.hpp"
+#include "sim/CaseAssembly.hpp"
 
 namespace oversea {
 
@@ -36,24 +37,38 @@ Real force_rms_error(const std::vector<std::pair<Real, Vec3>>& a,
 Json run_frame_comparison(std::vector<ComponentGrid> grids, const FlowCase& flow,
                           const FlowRunOptions& options, const OutputDirectory& out,
                           const Communicator& comm, Log& log) {
-  if (grids.size() != 1 || !grids.front().motion || options.assembly) {
-    throw InputError(
-        "verification.type frame-comparison: needs one grid with a motion (its "
-        "frame run solves that grid fixed in the frame moving with it)");
+  // One grid moves; in an overset case the others stay (a background).
+  const ComponentGrid* moving = nullptr;
+  int n_moving = 0;
+  for (const ComponentGrid& g : grids) {
+    if (g.motion) {
+      moving = &g;
+      ++n_moving;
+    }
   }
-  if (grids.front().motion->rotates) {
-    throw InputError("verification.type frame-comparison: grid '" + grids.front().name +
+  if (n_moving != 1 || (grids.size() > 1 && !options.assembly)) {
+    throw InputError(
+        "verification.type frame-comparison: needs exactly one grid with a motion (its frame "
+        "run solves the grids fixed in the frame moving with it); the case has " +
+        std::to_string(n_moving));
+  }
+  if (moving->motion->rotates) {
+    throw InputError("verification.type frame-comparison: grid '" + moving->name +
                      "' rotates, and a frame only translates");
   }
   if (flow.frame)
     throw InputError("verification.type frame-comparison: the case must not set flow.frame");
   const std::string wall = flow.verification->wall_patch;
-  // The frame run: the same grid, fixed where it starts, in the frame that
-  // moves with it.
+  // The frame run: the same grids, fixed where they start (an overset case
+  // assembled once, there), in the frame that moves with the moving one.
   std::vector<ComponentGrid> fixed = grids;
   FlowCase in_frame = flow;
-  in_frame.frame = fixed.front().motion;
-  fixed.front().motion.reset();
+  in_frame.frame = moving->motion;
+  for (ComponentGrid& g : fixed)
+    g.motion.reset();
+  std::unique_ptr<CaseAssembly> fixed_assembly;
+  if (options.assembly)
+    fixed_assembly = assemble_case(fixed, options.assembly_options, log);
 
   std::vector<std::pair<Real, Vec3>> moving_forces, frame_forces;
   FlowRunOptions moving_options = options;
@@ -63,6 +78,7 @@ Json run_frame_comparison(std::vector<ComponentGrid> grids, const FlowCase& flow
   Json j = run_flow(std::move(grids), flow, moving_options, out, comm, log);
 
   FlowRunOptions frame_options = options;
+  frame_options.assembly = fixed_assembly.get();
   frame_options.force_history = &frame_forces;
   frame_options.force_patch = wall;
   const OutputDirectory frame_out(out.root() / "frame", comm.rank() == 0);

@@ -1,8 +1,9 @@
 #pragma once
 // Verification of moving grids against a translating frame (issue 5): the
-// case's one moving grid is solved twice — moving through the fluid, and
-// fixed in the frame that moves with it (apparent force −a, far field
-// u∞ − v_frame) — and the wall force histories compared. The two are the
+// case's one moving grid is solved twice — moving through the fluid (over
+// the case's fixed grids, in an overset case: re-assembled every step), and
+// with every grid fixed in the frame that moves with it (apparent force −a,
+// far field u∞ − v_frame) — and the wall force histories compared. The two are the
 // same flow (pressure included: the apparent force is a body force, so no
 // pressure shift enters the wall force), so their difference measures what
 // the mesh-motion fluxes, moving walls and time terms get wrong.
@@ -30,7 +31,7 @@ Real force_rms_error(const std::vector<std::pair<Real, Vec3>>& a,
 /// out/frame/), and returns the moving run's flow summary with
 /// `force_rms_error` (left out, with a warning, when the run ends before
 /// verification.analysis_start) and `frame_run` added. Throws
-/// InputError unless the case is one grid with a translating motion.
+/// InputError unless exactly one grid moves, and only translates.
 /// Collective.
 Json run_frame_comparison(std::vector<ComponentGrid> grids, const FlowCase& flow,
                           const FlowRunOptions& options, const OutputDirectory& out,

@@ -49,7 +49,8 @@ GridFlow::GridFlow(const ComponentGrid& grid, const FlowCase& flow, const Commun
 GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& flow,
                    const Communicator& comm, Log& log, const BoundaryOverride& override_boundary,
                    OversetRows overset)
-    : m_local(std::move(local)),
+    : m_comm(comm),
+      m_local(std::move(local)),
       m_dofs(comm, {&m_local}),
       m_momentum_matrix(comm, m_dofs, m_local, overset_pattern(overset)),
       m_pressure_matrix(comm, m_dofs, m_local, overset_pattern(overset)),
@@ -131,6 +132,14 @@ GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& f
   // The solver keeps the geometry it needs (FvGeometry); the local mesh's copy
   // only served to build the boundary conditions.
   m_local.geometry = MeshGeometry{};
+}
+
+std::int64_t GridFlow::reconnect(OversetRows rows, const OversetRows& uncovered) {
+  // The receptor couplings are in the matrices' pattern, which PETSc fixes
+  // at construction; the linear solvers see new matrices and set up afresh.
+  m_momentum_matrix = PetscMatrix(m_comm, m_dofs, m_local, overset_pattern(rows));
+  m_pressure_matrix = PetscMatrix(m_comm, m_dofs, m_local, overset_pattern(rows));
+  return m_comm.sum(std::int64_t{m_solver->reconnect(std::move(rows), uncovered)});
 }
 
 }  // namespace oversea

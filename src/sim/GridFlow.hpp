@@ -47,6 +47,10 @@ class GridFlow {
   /// This rank's part of the grid: topology and halo plan. Its geometry is
   /// released once the solver holds its own (use solver().geometry()).
   const LocalMesh& local() const { return m_local; }
+  /// The overset coupling after the grids moved: new matrices with the new
+  /// rows' pattern, and PimpleSolver::reconnect (which see). Returns the
+  /// cells revived on all ranks. Collective.
+  std::int64_t reconnect(OversetRows rows, const OversetRows& uncovered);
   /// Makes the next solve of each system build its preconditioner afresh.
   void rebuild_preconditioners() {
     m_momentum_solver.rebuild_preconditioner();
@@ -54,6 +58,7 @@ class GridFlow {
   }
 
  private:
+  const Communicator& m_comm;
   LocalMesh m_local;
   DofNumbering m_dofs;
   PetscMatrix m_momentum_matrix, m_pressure_matrix;

@@ -34,10 +34,15 @@ CompositeGrid combine_grids(const std::vector<ComponentGrid>& grids) {
   return out;
 }
 
+std::vector<int> composite_cell_ranks(const CompositeGrid& composite, int n_ranks) {
+  return partition_rcb(composite.grid.geometry.cell_centre, n_ranks);
+}
+
 LocalMesh partition_composite(const CompositeGrid& composite,
-                              const OversetConnectivity& connectivity, int n_ranks, int rank) {
+                              const OversetConnectivity& connectivity, int n_ranks, int rank,
+                              const std::vector<std::vector<Index>>& more_ghosts) {
   const ComponentGrid& grid = composite.grid;  // placed: identity transform
-  const std::vector<int> cell_rank = partition_rcb(grid.geometry.cell_centre, n_ranks);
+  const std::vector<int> cell_rank = composite_cell_ranks(composite, n_ranks);
   auto global = [&](const CellRef& r) {
     return static_cast<Index>(composite.cell_offset[static_cast<std::size_t>(r.grid)] + r.cell);
   };
@@ -50,6 +55,8 @@ LocalMesh partition_composite(const CompositeGrid& composite,
         donors_needed[static_cast<std::size_t>(r)].push_back(d);
     }
   }
+  for (std::size_t r = 0; r < more_ghosts.size() && r < donors_needed.size(); ++r)
+    donors_needed[r].insert(donors_needed[r].end(), more_ghosts[r].begin(), more_ghosts[r].end());
   return extract_local_mesh(grid.topology, grid.geometry, cell_rank, rank, donors_needed);
 }
 

@@ -27,8 +27,14 @@ CompositeGrid combine_grids(const std::vector<ComponentGrid>& grids);
 /// donors sit on another grid at the same place, usually on the same rank,
 /// but near a partition boundary they may lie beyond the face layer.
 /// Collective-free; every rank passes the same connectivity.
+/// `more_ghosts[r]`, if given, are further cells rank r must hold as ghosts
+/// (moving grids: sim/MovingOverset's overlap_ghosts).
 LocalMesh partition_composite(const CompositeGrid& composite,
-                              const OversetConnectivity& connectivity, int n_ranks, int rank);
+                              const OversetConnectivity& connectivity, int n_ranks, int rank,
+                              const std::vector<std::vector<Index>>& more_ghosts = {});
+
+/// The rank of every composite cell, as partition_composite assigns them.
+std::vector<int> composite_cell_ranks(const CompositeGrid& composite, int n_ranks);
 
 /// Roles and receptor stencils of `local`'s cells (local indices). Orphans
 /// become holes (they keep their value; max_orphans limits how many). Throws

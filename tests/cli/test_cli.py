@@ -38,6 +38,16 @@ SPHERE_CASE = textwrap.dedent("""\
     """)
 
 
+def tight_linear_tolerances():
+    """--set options taking every linear solve to 1e-10 relative, so runs
+    on different numbers of ranks agree to round-off, not solver tolerance."""
+    tight = []
+    for system in ("pressure", "momentum"):
+        for key in ("relative_tolerance", "intermediate_relative_tolerance"):
+            tight += ["--set", f"solver.{system}.{key}=1e-10"]
+    return tight
+
+
 def run(*args, cwd=None, mpi_ranks=None):
     cmd = [OVERSEA, *map(str, args)]
     env = dict(os.environ)

@@ -1,8 +1,10 @@
 """Moving grids through the command (issue 5): a uniform stream kept to
-round-off on an oscillating, turning grid (on 1 and 2 ranks), a vortex that
-stays where the fluid puts it while the grid slides under it, Dutsch's
-oscillating cylinder against its translating frame, and clear errors for
-what moving grids do not do yet."""
+round-off on an oscillating, turning grid, alone and over a background
+(overset, re-assembled every step), on 1 and 2 ranks; a vortex that stays
+where the fluid puts it while the grid slides under it; Dutsch's
+oscillating cylinder against its translating frame, on one grid and on an
+O-grid moving over a background, whose answer does not depend on the
+number of ranks; and clear errors for what moving grids do not do yet."""
 import json
 import pathlib
 import shutil
@@ -10,9 +12,21 @@ import tempfile
 import textwrap
 import unittest
 
-from test_cli import SOURCE, run
+from test_cli import SOURCE, run, tight_linear_tolerances
 
 FREESTREAM = SOURCE / "cases/verification/freestream-moving.yaml"
+FREESTREAM_ONE_GRID = SOURCE / "cases/verification/freestream-moving-one-grid.yaml"
+OSCILLATING = SOURCE / "cases/verification/oscillating-cylinder.yaml"
+# The overset oscillating cylinder coarse (0.2 m cells where the grids
+# meet) and for one period: 4 300 cells, a few seconds.
+COARSE_OSCILLATING = [
+    "--set", "grids.background.generator.cells=[60,52,1]",
+    "--set", "grids.background.generator.stretching.x.core_cells=40",
+    "--set", "grids.background.generator.stretching.y.core_cells=30",
+    "--set", "grids.cylinder.generator.n_around=64",
+    "--set", "grids.cylinder.generator.first_cell_height=0.02",
+    "--set", "grids.cylinder.generator.growth_ratio=1.15",
+    "--set", "time.dt=0.04", "--set", "time.steps=125"]
 
 # A Lamb-Oseen vortex carried by a slow stream (0.2 m/s) through a square
 # grid; `motion` is added below to slide the grid under it.
@@ -70,7 +84,7 @@ class MovingGridTest(unittest.TestCase):
         deviations = []
         for ranks in (None, 2):
             out = self.tmp / f"r{ranks}"
-            r = run("run", FREESTREAM, "--out", out, mpi_ranks=ranks)
+            r = run("run", FREESTREAM_ONE_GRID, "--out", out, mpi_ranks=ranks)
             self.assertEqual(r.returncode, 0, r.stderr)
             flow = json.loads((out / "summary.json").read_text())["flow"]
             deviations.append(flow["max_velocity_deviation"])
@@ -80,6 +94,25 @@ class MovingGridTest(unittest.TestCase):
             self.assertAlmostEqual(motion["yaw_deg"], 20 * 3 ** 0.5 / 2, delta=1e-9)
         for d in deviations:
             self.assertLess(d, 1e-12)
+
+    def test_uniform_stream_stays_uniform_on_moving_overset_grids(self):
+        # The patch oscillates and turns over the background, re-assembled
+        # every step: cells it uncovers take their donors' values, so the
+        # stream stays exact everywhere (2.4e-15 when this was written).
+        for ranks in (None, 2):
+            out = self.tmp / f"o{ranks}"
+            r = run("run", FREESTREAM, "--out", out, mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            flow = json.loads((out / "summary.json").read_text())["flow"]
+            self.assertLess(flow["max_velocity_deviation"], 1e-12, ranks)
+            self.assertEqual(flow["max_orphans"], 0)
+            self.assertGreater(flow["max_revived_cells"], 0)  # holes the patch left
+            # At t = 4 s (f = 0.25 Hz, rotation phase 60 deg): 30 sin(2 pi + 60 deg) deg.
+            self.assertEqual(flow["motion"]["grid"], "patch")
+            self.assertAlmostEqual(flow["motion"]["yaw_deg"], 30 * 3 ** 0.5 / 2, delta=1e-9)
+            header = (out / "history.csv").read_text().splitlines()[0].split(",")
+            for column in ("orphans", "receptors", "revived_cells", "assembly_s"):
+                self.assertIn(column, header)
 
     def test_a_vortex_is_not_dragged_along_by_the_grid(self):
         # The same vortex on a fixed grid and on one sliding at 0.5 m/s (1 m,
@@ -116,7 +149,7 @@ class MovingGridTest(unittest.TestCase):
         # amplitude (1.3e-4 when this was written; 0.11 without the frame's
         # apparent force, so the comparison does see the physics).
         out = self.tmp / "osc"
-        r = run("run", SOURCE / "cases/verification/oscillating-cylinder.yaml", "--out", out,
+        r = run("run", SOURCE / "cases/verification/oscillating-cylinder-one-grid.yaml", "--out", out,
                 "--set", "grids.cylinder.generator.n_around=48", "--set", "time.steps=125",
                 "--set", "time.dt=0.04", "--set", "verification.analysis_start=0")
         self.assertEqual(r.returncode, 0, r.stderr)
@@ -125,11 +158,45 @@ class MovingGridTest(unittest.TestCase):
         self.assertTrue((out / "frame" / "history.csv").exists())
         self.assertAlmostEqual(flow["motion"]["position"][0], 0.0, delta=1e-9)  # x(5 s) = -A sin 2 pi
 
+    def test_oscillating_cylinder_over_a_background_matches_its_translating_frame(self):
+        # The issue's setup, coarse, one period: the O-grid moves over the
+        # fixed background, re-assembled every step; the frame run fixes
+        # both grids in the frame moving with the cylinder (0.0021 of the
+        # force amplitude when this was written; the issue asks <= 0.02).
+        out = self.tmp / "osc"
+        r = run("run", OSCILLATING, "--out", out, *COARSE_OSCILLATING,
+                "--set", "verification.analysis_start=0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        self.assertLessEqual(flow["force_rms_error"], 0.02, flow)
+        self.assertEqual(flow["max_orphans"], 0)
+        self.assertLess(flow["max_continuity_error"], 1e-6)
+        self.assertTrue((out / "frame" / "history.csv").exists())
+
+    def test_moving_overset_grids_give_the_one_rank_answer(self):
+        # 2 ranks keep their t = 0 cells while the O-grid moves across the
+        # partition; the ghosts found from the motion hold every donor. With
+        # tight linear tolerances the two agree to round-off.
+        case = self.tmp / "moving.yaml"
+        text = OSCILLATING.read_text()
+        case.write_text(text[:text.index("verification:")])
+        tight = tight_linear_tolerances()
+        results = []
+        for ranks in (None, 2):
+            out = self.tmp / f"m{ranks}"
+            r = run("run", case, "--out", out, *COARSE_OSCILLATING, "--set", "time.steps=40",
+                    *tight, mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            flow = json.loads((out / "summary.json").read_text())["flow"]
+            results.append([flow[f"final_residual_{k}"] for k in "uvp"])
+        for a, b in zip(*results):
+            self.assertAlmostEqual(a, b, delta=1e-8 * abs(a))
+
     def test_what_moving_grids_do_not_do_yet_is_refused(self):
-        r = run("run", SOURCE / "cases/verification/uniform-flow-overset.yaml", "--out", self.tmp / "o",
-                "--set", "grids.patch.motion={type: harmonic, frequency: 1.0, amplitude: [0.1, 0, 0]}")
+        r = run("run", OSCILLATING, "--out", self.tmp / "o", *COARSE_OSCILLATING,
+                "--set", "grids.background.motion={type: harmonic, frequency: 1.0, amplitude: [0.1, 0, 0]}")
         self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("assembly redone every step", r.stderr)
+        self.assertIn("needs exactly one grid with a motion", r.stderr)
         steady = self.tmp / "steady.yaml"
         steady.write_text(VORTEX_CASE.format(
             motion="    motion: {type: constant-velocity, velocity: [0.5, 0.0, 0.0]}").replace(
@@ -152,14 +219,14 @@ class MovingGridTest(unittest.TestCase):
         r = run("run", profiled, "--out", self.tmp / "p")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("inlet profile is a function of position", r.stderr)
-        r = run("run", FREESTREAM, "--out", self.tmp / "c", "--set", "verification.type=frame-comparison")
+        r = run("run", FREESTREAM_ONE_GRID, "--out", self.tmp / "c", "--set", "verification.type=frame-comparison")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("rotates, and a frame only translates", r.stderr)
-        r = run("run", FREESTREAM, "--out", self.tmp / "r",
+        r = run("run", FREESTREAM_ONE_GRID, "--out", self.tmp / "r",
                 "--set", "flow.frame={type: harmonic, frequency: 1.0, rotation_amplitude_deg: 5}")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("a frame of reference only translates", r.stderr)
-        r = run("run", FREESTREAM, "--out", self.tmp / "f", "--set", "grids.box.motion.frequency=0")
+        r = run("run", FREESTREAM_ONE_GRID, "--out", self.tmp / "f", "--set", "grids.box.motion.frequency=0")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("frequency", r.stderr)
 

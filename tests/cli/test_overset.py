@@ -8,7 +8,7 @@ import shutil
 import tempfile
 import unittest
 
-from test_cli import SOURCE, run
+from test_cli import SOURCE, run, tight_linear_tolerances
 
 
 def cell_array(vtu, name):
@@ -104,10 +104,7 @@ class OversetTest(unittest.TestCase):
         # beyond its face layer of ghosts; they arrive as extra ghosts (donor
         # halos). With tight linear tolerances 1 and 2 ranks must agree to
         # round-off, not just to the default solver tolerance.
-        tight = []
-        for system in ("pressure", "momentum"):
-            for key in ("relative_tolerance", "intermediate_relative_tolerance"):
-                tight += ["--set", f"solver.{system}.{key}=1e-10"]
+        tight = tight_linear_tolerances()
         forces = []
         for ranks in (None, 2):
             out = self.tmp / f"h{ranks}"

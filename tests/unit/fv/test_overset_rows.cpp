@@ -69,6 +69,21 @@ TEST(OversetRows, InterpolationSetsReceptorsOnly) {
   EXPECT_DOUBLE_EQ(x[2], 30);
 }
 
+TEST(OversetRows, SelectedInterpolationSetsTheSelectedReceptorsOnly) {
+  Chain c;
+  c.rows.receptors = {1, 2};  // the hole as a second receptor, donors 1 and 3
+  c.rows.donor_offsets = {0, 2, 4};
+  c.rows.donors = {3, 0, 1, 3};
+  c.rows.weights = {0.25, 0.75, 0.5, 0.5};
+  std::vector<Real> x = {10, 99, 30, 40};
+  interpolate_selected(c.rows, {0, 0, 1, 0}, x);
+  EXPECT_DOUBLE_EQ(x[1], 99);  // not selected
+  EXPECT_DOUBLE_EQ(x[2], 0.5 * 99 + 0.5 * 40);
+  interpolate_selected(c.rows, {0, 1, 0, 0}, x);
+  EXPECT_DOUBLE_EQ(x[1], 0.25 * 40 + 0.75 * 10);
+  EXPECT_DOUBLE_EQ(x[0], 10);
+}
+
 TEST(OversetRows, VectorInterpolationSetsReceptorsOnly) {
   Chain c;
   std::vector<Vec3> x = {Vec3(1, 2, 3), Vec3(9, 9, 9), Vec3(5, 5, 5), Vec3(-3, 6, 1)};
