@@ -320,7 +320,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   double last_good_time = 0;
   Index max_orphans = 0;
   std::int64_t max_revived = 0;
-  Real max_continuity = 0, assembly_seconds = 0;
+  Real max_continuity = 0, max_fringe = 0, assembly_seconds = 0;
   try {
     for (step = first_step; step <= flow.steps; ++step) {
       last_good = solver.state();
@@ -401,6 +401,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
       history << "\n";
       max_continuity = std::max(max_continuity, last.continuity_error);
+      max_fringe = std::max(max_fringe, last.fringe_imbalance);
       const Real worst = std::max({last.velocity_residual[0], last.velocity_residual[1],
                                    last.velocity_residual[2], last.pressure_residual});
       if (step == 1 || step % 10 == 0 || step == flow.steps) {
@@ -489,6 +490,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       fringe.push_back(z);
     }
     j["fringe_mass_balance"] = fringe;
+    j["max_fringe_imbalance"] = max_fringe;
   }
   if (mover) {
     // Re-assembly every step: the worst it met and what it cost.

@@ -192,6 +192,28 @@ class MovingGridTest(unittest.TestCase):
         for a, b in zip(*results):
             self.assertAlmostEqual(a, b, delta=1e-8 * abs(a))
 
+    def test_two_bodies_pass_with_no_orphans_and_mass_kept(self):
+        # The ship starts 3.5 m nearer, so the two pass at t = 3 s; at
+        # dt = 0.04 s the run is 100 steps and the O-grids overlap from
+        # t = 2 s to 4 s. Every step the three grids are assembled again.
+        out = self.tmp / "two"
+        r = run("run", SOURCE / "cases/verification/two-body-passing.yaml", "--out", out,
+                "--set", "grids.ship.transform.translation=[-1.5, 1.0, 0.0]",
+                "--set", "time.dt=0.04", "--set", "time.steps=100")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        self.assertEqual(flow["max_orphans"], 0)
+        self.assertLess(flow["max_continuity_error"], 1e-6)
+        self.assertGreater(flow["max_revived_cells"], 0)
+        rows = (out / "history.csv").read_text().splitlines()
+        header = rows[0].split(",")
+        col = header.index("force_pressure_y_submarine/wall")
+        fy = [float(row.split(",")[col]) for row in rows[1:]]
+        # Passing under the ship the submarine is first pushed down, then
+        # drawn up (the sign change of the interaction force).
+        self.assertLess(min(fy[40:75]), 0.0)
+        self.assertGreater(max(fy[75:]), 0.0)
+
     def test_what_moving_grids_do_not_do_yet_is_refused(self):
         r = run("run", OSCILLATING, "--out", self.tmp / "o", *COARSE_OSCILLATING,
                 "--set", "grids.background.motion={type: harmonic, frequency: 1.0, amplitude: [0.1, 0, 0]}")
