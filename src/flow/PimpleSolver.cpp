@@ -134,11 +134,12 @@ Index PimpleSolver::reconnect(OversetRows rows, const OversetRows& uncovered) {
     interpolate_selected(m_overset, revived, x);
     exchange(x);
   };
-  // The two levels the next step reads: the current one becomes its old
-  // level, m_old its level before (step() shifts them).
+  // Every level (inside a step, after a body's correction, the step reads
+  // all three).
   for (int i = 0; i < 3; ++i) {
     fill(m_state.velocity[i].cells);
     fill(m_old[i]);
+    fill(m_old_old[i]);
     interpolate_receptors(m_overset, m_state.velocity[i].cells);
     exchange(m_state.velocity[i].cells);
   }
@@ -162,6 +163,8 @@ Index PimpleSolver::reconnect(OversetRows rows, const OversetRows& uncovered) {
       continue;
     m_state.flux[f] = face_flux(current, f);
     m_old_flux[f] = face_flux(m_old, f);
+    if (!m_old_old_flux.empty())
+      m_old_old_flux[f] = face_flux(m_old_old, f);
   }
   return n_revived;
 }
@@ -324,50 +327,76 @@ std::vector<Vec3> PimpleSolver::pressure_gradient() {
 }
 
 OuterIterationReport PimpleSolver::step(Real dt) {
-  const bool transient = !m_options.steady;
-  if (transient && !(dt > 0))
-    throw InputError("time step must be > 0, got " + std::to_string(dt));
-  OuterIterationReport report;
-  if (transient) {
-    m_old_old = m_old;
-    m_old_old_flux = m_old_flux;
-    for (int i = 0; i < 3; ++i)
-      m_old[i] = m_state.velocity[i].cells;
-    m_old_flux = m_state.flux;
-    m_state.time = m_time + dt;
-    if (!m_swept.empty() || !m_swept_old.empty()) {
-      // BDF2 takes the face's swept rate at t^{n+1}, extrapolated from the
-      // last two steps' mean rates; Euler (and BDF2's first step) the mean.
-      const bool bdf2 =
-          m_options.time_scheme == TimeScheme::bdf2 && m_steps_taken > 0 && !m_swept_old.empty();
-      m_state.mesh_flux.assign(m_geometry.n_faces, 0.0);
-      for (Index f = 0; f < m_geometry.n_faces; ++f) {
-        const Real now = m_swept.empty() ? 0.0 : m_swept[f];
-        m_state.mesh_flux[f] = bdf2 ? (1.5 * now - 0.5 * m_swept_old[f]) / dt : now / dt;
-      }
-    }
-    int velocity_iterations = 0, pressure_iterations = 0;
-    for (int k = 0; k < m_options.outer_iterations; ++k) {
-      report = outer_iteration(dt, true, k + 1 == m_options.outer_iterations);
-      velocity_iterations += report.velocity_iterations;
-      pressure_iterations += report.pressure_iterations;
-      report.velocity_iterations = velocity_iterations;
-      report.pressure_iterations = pressure_iterations;
-      const Real worst = std::max({report.velocity_residual[0], report.velocity_residual[1],
-                                   report.velocity_residual[2], report.pressure_residual});
-      if (k > 0 && worst < m_options.outer_tolerance)
-        break;
-    }
-  } else {
-    report = outer_iteration(dt, false, true);
+  if (m_options.steady) {
+    const OuterIterationReport report = outer_iteration(dt, false, true);
+    ++m_steps_taken;
+    return report;
   }
+  begin_step(dt);
+  OuterIterationReport report;
+  int velocity_iterations = 0, pressure_iterations = 0;
+  for (int k = 0; k < m_options.outer_iterations; ++k) {
+    report = iterate(k + 1 == m_options.outer_iterations);
+    velocity_iterations += report.velocity_iterations;
+    pressure_iterations += report.pressure_iterations;
+    report.velocity_iterations = velocity_iterations;
+    report.pressure_iterations = pressure_iterations;
+    const Real worst = std::max({report.velocity_residual[0], report.velocity_residual[1],
+                                 report.velocity_residual[2], report.pressure_residual});
+    if (k > 0 && worst < m_options.outer_tolerance)
+      break;
+  }
+  end_step();
+  return report;
+}
+
+void PimpleSolver::begin_step(Real dt) {
+  if (m_options.steady)
+    throw std::logic_error("PimpleSolver::begin_step: a steady run takes step()");
+  if (m_step_pending)
+    throw std::logic_error("PimpleSolver::begin_step: the last step was not ended");
+  if (!(dt > 0))
+    throw InputError("time step must be > 0, got " + std::to_string(dt));
+  m_old_old = m_old;
+  m_old_old_flux = m_old_flux;
+  for (int i = 0; i < 3; ++i)
+    m_old[i] = m_state.velocity[i].cells;
+  m_old_flux = m_state.flux;
+  m_state.time = m_time + dt;
+  m_dt = dt;
+  m_step_pending = true;
+  update_mesh_flux();
+}
+
+void PimpleSolver::update_mesh_flux() {
+  if (m_swept.empty() && m_swept_old.empty())
+    return;
+  // BDF2 takes the face's swept rate at t^{n+1}, extrapolated from the last
+  // two steps' mean rates; Euler (and BDF2's first step) the mean.
+  const bool bdf2 =
+      m_options.time_scheme == TimeScheme::bdf2 && m_steps_taken > 0 && !m_swept_old.empty();
+  m_state.mesh_flux.assign(m_geometry.n_faces, 0.0);
+  for (Index f = 0; f < m_geometry.n_faces; ++f) {
+    const Real now = m_swept.empty() ? 0.0 : m_swept[f];
+    m_state.mesh_flux[f] = bdf2 ? (1.5 * now - 0.5 * m_swept_old[f]) / m_dt : now / m_dt;
+  }
+}
+
+OuterIterationReport PimpleSolver::iterate(bool last_outer) {
+  if (!m_step_pending)
+    throw std::logic_error("PimpleSolver::iterate: no step begun");
+  return outer_iteration(m_dt, true, last_outer);
+}
+
+void PimpleSolver::end_step() {
+  if (!m_step_pending)
+    throw std::logic_error("PimpleSolver::end_step: no step begun");
   ++m_steps_taken;
-  if (transient)
-    m_time += dt;
+  m_time += m_dt;
+  m_step_pending = false;
   // What swept now is the previous step's motion for the next one.
   m_swept_old = std::move(m_swept);
   m_swept.clear();
-  return report;
 }
 
 OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool last_outer) {
@@ -739,15 +768,22 @@ void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Re
     if ((*zones)[g.owner[f]] != zone)
       continue;
     const Vec3 change = g.area[f] - area_before[f];
+    // Inside a step (a body corrected) the level before the last is read
+    // too; between steps it is about to be dropped, and carrying it is
+    // harmless.
     if (f < g.n_internal_faces) {
       m_state.flux[f] += face_velocity(current, f).dot(change);
       m_old_flux[f] += face_velocity(m_old, f).dot(change);
+      if (!m_old_old_flux.empty())
+        m_old_old_flux[f] += face_velocity(m_old_old, f).dot(change);
     } else {
       Vec3 ub;
       for (int i = 0; i < 3; ++i)
         ub[i] = m_state.velocity[i].boundary[g.boundary_index(f)];
       m_state.flux[f] += ub.dot(change);
       m_old_flux[f] += ub.dot(change);
+      if (!m_old_old_flux.empty())
+        m_old_old_flux[f] += ub.dot(change);
     }
   }
   // The least-squares matrices turn with the cells (they are built from the
@@ -760,12 +796,26 @@ void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Re
     m_swept.assign(static_cast<std::size_t>(g.n_faces), 0.0);
   for (Index f = 0; f < g.n_faces; ++f)
     m_swept[f] += swept_volume[f];
+  if (m_step_pending)
+    update_mesh_flux();
 }
 
 void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const {
+  Vec3 moment;
+  integrate_patch(p, Vec3::Zero(), pressure_force, viscous_force, moment);
+}
+
+void PimpleSolver::patch_load(Index p, const Vec3& about, Vec3& force, Vec3& moment) const {
+  Vec3 fp, fv;
+  integrate_patch(p, about, fp, fv, moment);
+  force = fp + fv;
+}
+
+void PimpleSolver::integrate_patch(Index p, const Vec3& about, Vec3& pressure_force,
+                                   Vec3& viscous_force, Vec3& moment) const {
   const FvGeometry& g = m_geometry;
   const Patch& patch = g.patches[p];
-  Vec3 fp = Vec3::Zero(), fv = Vec3::Zero();
+  Vec3 fp = Vec3::Zero(), fv = Vec3::Zero(), mo = Vec3::Zero();
   // The wall-normal velocity difference is taken at the foot of the normal
   // through the face centre, not at the (possibly offset) cell centre: on a
   // sheared wall cell the offset would add the tangential change of u.
@@ -788,7 +838,8 @@ void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_forc
       continue;
     const Index b = g.boundary_index(f);
     // S_f points out of the fluid, into the body: the pressure pushes along it.
-    fp += m_state.pressure.boundary[b] * g.area[f];
+    const Vec3 dfp = m_state.pressure.boundary[b] * g.area[f];
+    fp += dfp;
     const Vec3 n = g.area[f] / g.area_magnitude[f];
     const Vec3 offset = g.delta[f] - g.delta[f].dot(n) * n;
     Vec3 du;
@@ -799,14 +850,18 @@ void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_forc
     }
     du -= du.dot(n) * n;
     const Real dn = std::abs(g.delta[f].dot(n));
-    fv += m_fluid.kinematic_viscosity * du / dn * g.area_magnitude[f];
+    const Vec3 dfv = m_fluid.kinematic_viscosity * du / dn * g.area_magnitude[f];
+    fv += dfv;
+    mo += (g.face_centre[f] - about).cross(dfp + dfv);
   }
   for (int i = 0; i < 3; ++i) {
     fp[i] = m_comm.sum(fp[i]);
     fv[i] = m_comm.sum(fv[i]);
+    mo[i] = m_comm.sum(mo[i]);
   }
   pressure_force = m_fluid.density * fp;
   viscous_force = m_fluid.density * fv;
+  moment = m_fluid.density * mo;
 }
 
 }  // namespace oversea

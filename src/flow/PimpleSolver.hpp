@@ -108,7 +108,18 @@ class PimpleSolver {
 
   /// Advances one time step of size dt (transient) and returns the last outer
   /// iteration's report; steady mode ignores dt and does one SIMPLE iteration.
+  /// Transient: begin_step, iterate until outer_tolerance or
+  /// outer_iterations, end_step.
   OuterIterationReport step(Real dt);
+  /// The same step in parts, for a driver that corrects free bodies between
+  /// outer iterations (grids may move and reconnect while the step is
+  /// pending: the mesh-motion fluxes follow). Transient only.
+  void begin_step(Real dt);
+  /// One outer iteration of the pending step (its iteration counts alone);
+  /// `last_outer` takes the linear solves to their final tolerance.
+  OuterIterationReport iterate(bool last_outer);
+  /// Commits the pending step.
+  void end_step();
 
   /// Writes everything the next step depends on (fields with boundary
   /// values, fluxes, the two previous time levels, step count, time), so that
@@ -126,6 +137,9 @@ class PimpleSolver {
   /// mesh's axes, summed over ranks [N]. Overset: faces of field cells only,
   /// so a surface that two grids share is counted once.
   void patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const;
+  /// Total force [N] on patch p and its moment [N m] about `about` (field
+  /// cells' faces only, as patch_force), in the mesh's axes; summed over ranks.
+  void patch_load(Index p, const Vec3& about, Vec3& force, Vec3& moment) const;
 
  private:
   const Communicator& m_comm;
@@ -144,6 +158,8 @@ class PimpleSolver {
   // mesh-motion flux of the step being solved is in m_state).
   std::vector<Real> m_swept, m_swept_old;
   int m_steps_taken = 0;
+  bool m_step_pending = false;
+  Real m_dt = 0;    // of the pending (or last) step
   Real m_time = 0;  // time of the last completed step
   bool m_needs_reference = true;
   Index m_reference_cell = -1;  // owned cell holding global id 0 of this grid, or −1
@@ -152,6 +168,10 @@ class PimpleSolver {
   std::vector<ZoneMassBalance> m_fringe_balance;
 
   void update_boundaries();
+  /// Mesh-motion fluxes of the pending step from the swept volumes.
+  void update_mesh_flux();
+  void integrate_patch(Index p, const Vec3& about, Vec3& pressure_force, Vec3& viscous_force,
+                       Vec3& moment) const;
   /// The lowest global id among field cells holds the pressure level.
   void choose_reference_cell();
   void impose_overset(const std::vector<Real>& x, FaceMatrix& m) const;

@@ -16,6 +16,7 @@
 #include "sim/FlowCase.hpp"
 #include "sim/FlowRun.hpp"
 #include "sim/FrameComparison.hpp"
+#include "sim/LightBodyComparison.hpp"
 #include "sim/ManufacturedSolution.hpp"
 #include "sim/MeshStage.hpp"
 #include "sim/OutputDirectory.hpp"
@@ -243,7 +244,9 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       options.restart_from = args.restart;
       options.assembly = assembly.get();
       options.assembly_options = assembly_options;
-      if (flow->verification && flow->verification->type == "frame-comparison")
+      if (flow->verification && flow->verification->type == "light-body")
+        summary["flow"] = run_light_body_comparison(grids, *flow, options, out, comm, log);
+      else if (flow->verification && flow->verification->type == "frame-comparison")
         summary["flow"] = run_frame_comparison(std::move(grids), *flow, options, out, comm, log);
       else
         summary["flow"] = run_flow(std::move(grids), *flow, options, out, comm, log);

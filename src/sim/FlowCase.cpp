@@ -139,8 +139,9 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
-                                   "taylor-green", "uniform-flow", "frame-comparison"});
+    spec.type =
+        v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
+                           "taylor-green", "uniform-flow", "frame-comparison", "light-body"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -177,6 +178,12 @@ FlowCase read_flow_case(const CaseSection& root) {
         throw InputError(v->where("type") + ": " + v->path() +
                          ": a moving grid needs time.mode: transient");
       }
+    } else if (spec.type == "light-body") {
+      if (c.pimple.steady || !root.has("bodies")) {
+        throw InputError(v->where("type") + ": " + v->path() +
+                         ": the light-body comparison integrates a free body (bodies:) in "
+                         "time.mode: transient");
+      }
     } else if (spec.type == "taylor-green") {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));
       if (c.pimple.steady) {
@@ -193,6 +200,7 @@ FlowCase read_flow_case(const CaseSection& root) {
     v->finish();
     c.verification = spec;
   }
+  c.bodies = read_free_bodies(root, c.fluid.density);
   return c;
 }
 

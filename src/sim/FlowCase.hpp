@@ -9,6 +9,7 @@
 #include "core/CaseSection.hpp"
 #include "flow/PimpleOptions.hpp"
 #include "linalg/LinearSolver.hpp"
+#include "sim/FreeBody.hpp"
 #include "sim/GridMotion.hpp"
 
 namespace oversea {
@@ -16,7 +17,7 @@ namespace oversea {
 /// A comparison against published data computed at the end of a run.
 struct VerificationSpec {
   /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green,
-  /// uniform-flow, frame-comparison (wall, analysis_start)
+  /// uniform-flow, frame-comparison (wall, analysis_start), light-body
   std::string type;
   int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
@@ -66,6 +67,8 @@ struct FlowCase {
   int vtk_interval = 0;  ///< write fields every N steps (0: only at the end)
   LinearSolverOptions pressure_solver, momentum_solver;
   std::optional<VerificationSpec> verification;
+  /// `bodies:`: free bodies and the grids that move with them.
+  std::vector<FreeBodySpec> bodies;
 };
 
 /// Whether the case asks for a flow solution (has a `flow` section).

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include "bodies/BodyTrajectory.hpp"
+#include "bodies/RigidBody.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "flow/PimpleSolver.hpp"
@@ -94,8 +96,49 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
     }
   }
-  // Grids moving with a prescribed motion: alone, or in an overset case,
-  // assembled again every step.
+  // Free bodies: each one's grids move along its trajectory, which the
+  // time loop extends step by step (predictor, correctors).
+  std::vector<std::unique_ptr<RigidBody>> bodies;
+  std::vector<std::shared_ptr<BodyTrajectory>> trajectories;
+  std::vector<std::vector<std::size_t>> body_grids;
+  for (const FreeBodySpec& spec : flow.bodies) {
+    std::vector<std::size_t> mine;
+    for (const std::string& name : spec.grids) {
+      const auto it = std::find_if(grids.begin(), grids.end(),
+                                   [&](const ComponentGrid& g) { return g.name == name; });
+      if (it == grids.end()) {
+        throw InputError(spec.where + ": body '" + spec.name + "': no grid '" + name +
+                         "' in grids:");
+      }
+      if (it->motion) {
+        throw InputError(spec.where + ": body '" + spec.name + "': grid '" + name +
+                         "' has a motion: of its own; a grid moves with its body or by its "
+                         "motion, not both");
+      }
+      mine.push_back(static_cast<std::size_t>(it - grids.begin()));
+    }
+    if (flow.frame)
+      throw InputError(spec.where + ": body '" + spec.name +
+                       "': free bodies need the inertial "
+                       "frame (remove flow.frame)");
+    BodyState start;
+    start.position = spec.origin.value_or(grids[mine.front()].transform.translation);
+    start.velocity = spec.velocity;
+    bodies.push_back(std::make_unique<RigidBody>(spec.name, constant_mass(spec.mass), spec.dofs,
+                                                 spec.integrator));
+    bodies.back()->initialise(0.0, start);
+    trajectories.push_back(std::make_shared<BodyTrajectory>(0.0, start));
+    GridMotion free;
+    free.type = "free";
+    free.centre = start.position;
+    free.motion = trajectories.back();
+    free.rotates = true;
+    for (const std::size_t k : mine)
+      grids[k].motion = free;
+    body_grids.push_back(std::move(mine));
+  }
+  // Grids moving with a prescribed motion or a body: alone, or in an
+  // overset case, assembled again every step.
   bool moving_overset = false;
   for (const ComponentGrid& g : grids) {
     moving_overset = moving_overset || (g.motion && options.assembly);
@@ -125,9 +168,28 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   // Each grid's motion (or null), and each patch's (the patches of a
   // composite are its grids' in order).
   std::vector<const GridMotion*> grid_motion, patch_motion;
+  std::vector<std::size_t> patch_grid, patch_local;
   for (const ComponentGrid& g : grids) {
     grid_motion.push_back(g.motion ? &*g.motion : nullptr);
     patch_motion.insert(patch_motion.end(), g.patches.size(), grid_motion.back());
+    for (std::size_t p = 0; p < g.patches.size(); ++p) {
+      patch_grid.push_back(grid_motion.size() - 1);
+      patch_local.push_back(p);
+    }
+  }
+  // Each body's loads: every wall patch of its grids.
+  std::vector<std::vector<Index>> body_patches(bodies.size());
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    for (std::size_t p = 0; p < patch_grid.size(); ++p) {
+      const ComponentGrid& g = grids[patch_grid[p]];
+      if (std::count(body_grids[b].begin(), body_grids[b].end(), patch_grid[p]) &&
+          g.patches[patch_local[p]].type == "wall")
+        body_patches[b].push_back(static_cast<Index>(p));
+    }
+    if (body_patches[b].empty()) {
+      throw InputError(flow.bodies[b].where + ": body '" + flow.bodies[b].name +
+                       "': its grids have no wall patch, so the flow puts no load on it");
+    }
   }
   std::vector<std::vector<Index>> moving_ghosts;
   if (options.assembly) {
@@ -199,6 +261,30 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                   composite->cell_offset, grid_motion, options.assembly_options, local,
                   solver.overset().zone);
   }
+  // Each body's load at its current state: pressure and viscous forces on
+  // its walls and their moment about its origin, plus any push, in body
+  // axes (the dynamics add weight and buoyancy).
+  auto body_load = [&](std::size_t b) -> Vec6 {
+    const BodyState& state = bodies[b]->state();
+    Vec3 force = flow.bodies[b].external_force, moment = Vec3::Zero();
+    for (const Index p : body_patches[b]) {
+      Vec3 f, m;
+      solver.patch_load(p, state.position, f, m);
+      force += f;
+      moment += m;
+    }
+    const Eigen::Quaterniond to_body = state.attitude.normalized().conjugate();
+    Vec6 load;
+    load << to_body * force, to_body * moment;
+    return load;
+  };
+  struct BodyRecord {
+    int correctors = 0;         // over the run
+    int unconverged_steps = 0;  // max_correctors reached without converging
+    int diverging_steps = 0;    // ... with the corrections growing
+    Real last_increment = 0;    // velocity increment of the last corrector [m/s]
+  };
+  std::vector<BodyRecord> body_records(bodies.size());
   // Where the local mesh's points are at a time, for the VTK files.
   auto points_at = [&](Real t) {
     return mover ? mover->points_at(t) : transform_points(local.topology.points, grid.transform);
@@ -249,6 +335,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     history_header << ",fringe_imbalance";
   if (mover)
     history_header << ",orphans,receptors,revived_cells,assembly_s";
+  for (const FreeBodySpec& spec : flow.bodies) {
+    for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "yaw_deg", "pitch_deg", "roll_deg", "X",
+                          "Y", "Z", "K", "M", "N", "correctors", "increment"})
+      history_header << ',' << spec.name << '_' << q;
+  }
   history_header << "\n";
 
   log.info("flow: " + std::string(flow.pimple.steady ? "steady SIMPLE" : "transient PIMPLE") +
@@ -327,32 +418,42 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       last_good_time = time;
       OversetUpdate update;
       std::int64_t revived = 0;
-      if (mover) {
-        // The moving grids go where their motions are at the end of the
-        // step, and the grids are assembled again there.
-        mover->move(solver, time, time + flow.dt);
-        try {
-          update = mover->reassemble(time + flow.dt, solver.geometry(), solver.overset());
-        } catch (const InputError& e) {
-          throw NumericalError(std::string("overset assembly where the grids are at t = ") +
-                               fixed(time + flow.dt) + ": " + e.what());
+      // The moving grids go from one set of displacements (from t = 0) to
+      // another, where the motions (or the bodies' iterates) are at the end
+      // of the step; the faces' swept volumes give the mesh-motion fluxes,
+      // and an overset case is assembled again there.
+      auto move_grids = [&](const std::vector<RigidTransform>& from,
+                            const std::vector<RigidTransform>& to) {
+        if (mover) {
+          mover->move_between(solver, from, to);
+          try {
+            update = mover->reassemble(time + flow.dt, solver.geometry(), solver.overset());
+          } catch (const InputError& e) {
+            throw NumericalError(std::string("overset assembly where the grids are at t = ") +
+                                 fixed(time + flow.dt) + ": " + e.what());
+          }
+          revived = flow_solver.reconnect(std::move(update.rows), update.uncovered);
+          max_orphans = std::max(max_orphans, update.orphans);
+          max_revived = std::max(max_revived, revived);
+          assembly_seconds += comm.max(update.seconds);
+        } else if (motion) {
+          const std::vector<Real> swept = swept_volumes(
+              local.topology, transform_points(local.topology.points, from[0] * placement),
+              transform_points(local.topology.points, to[0] * placement));
+          solver.move_rigidly(to[0] * from[0].inverse(), swept);
+          grid.transform = to[0] * placement;
         }
-        revived = flow_solver.reconnect(std::move(update.rows), update.uncovered);
-        max_orphans = std::max(max_orphans, update.orphans);
-        max_revived = std::max(max_revived, revived);
-        assembly_seconds += comm.max(update.seconds);
-      }
-      if (motion) {
-        // The grid goes where the motion is at the end of the step; the
-        // faces' swept volumes give the mesh-motion fluxes.
-        const RigidTransform from = motion->displacement(time),
-                             to = motion->displacement(time + flow.dt);
-        const std::vector<Real> swept =
-            swept_volumes(local.topology, transform_points(local.topology.points, from * placement),
-                          transform_points(local.topology.points, to * placement));
-        solver.move_rigidly(to * from.inverse(), swept);
-        grid.transform = to * placement;
-      }
+      };
+      auto displacements_at = [&](Real t) {
+        return mover    ? mover->displacements(t)
+               : motion ? std::vector<RigidTransform>{grid_motion.front()->displacement(t)}
+                        : std::vector<RigidTransform>{};
+      };
+      const std::vector<RigidTransform> at_start = displacements_at(time);
+      for (std::size_t b = 0; b < bodies.size(); ++b)
+        trajectories[b]->set_iterate(time + flow.dt, bodies[b]->predict(flow.dt));
+      if (mover || motion)
+        move_grids(at_start, displacements_at(time + flow.dt));
       if (frame) {
         // The frame's velocity and apparent force at the end of the step
         // (it does not rotate, so body and inertial axes agree).
@@ -361,7 +462,63 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         solver.set_frame_velocity(f.inertial_velocity());
         solver.set_body_force([a](const Vec3&) { return Vec3(-a); });
       }
-      last = solver.step(flow.dt);
+      if (bodies.empty()) {
+        last = solver.step(flow.dt);
+      } else {
+        // Flow outer iterations with the bodies corrected every
+        // fluid_iterations of them (their grids moved and re-assembled
+        // each time), until every body has converged and the flow has had
+        // its outer iterations, the last after the last correction.
+        solver.begin_step(flow.dt);
+        std::vector<char> more(bodies.size(), 1);
+        std::vector<CorrectorReport> reports(bodies.size());
+        std::vector<Real> first_increment(bodies.size(), 0);
+        int cap = flow.pimple.outer_iterations;
+        for (const FreeBodySpec& spec : flow.bodies)
+          cap = std::max(cap, spec.fluid_iterations * spec.integrator.max_correctors + 1);
+        int velocity_iterations = 0, pressure_iterations = 0;
+        for (int k = 0;; ++k) {
+          const bool settled = std::none_of(more.begin(), more.end(), [](char m) { return m; });
+          const bool final = (settled && k + 1 >= flow.pimple.outer_iterations) || k + 1 >= cap;
+          last = solver.iterate(final);
+          velocity_iterations += last.velocity_iterations;
+          pressure_iterations += last.pressure_iterations;
+          if (final)
+            break;
+          const std::vector<RigidTransform> from = displacements_at(time + flow.dt);
+          bool corrected = false;
+          for (std::size_t b = 0; b < bodies.size(); ++b) {
+            if (!more[b] || (k + 1) % flow.bodies[b].fluid_iterations != 0)
+              continue;
+            reports[b] = bodies[b]->correct(body_load(b));
+            if (reports[b].iteration == 1)
+              first_increment[b] = reports[b].velocity_increment;
+            trajectories[b]->set_iterate(time + flow.dt, bodies[b]->state());
+            more[b] = bodies[b]->wants_more_correctors(reports[b]);
+            corrected = true;
+          }
+          if (corrected)
+            move_grids(from, displacements_at(time + flow.dt));
+        }
+        last.velocity_iterations = velocity_iterations;
+        last.pressure_iterations = pressure_iterations;
+        for (std::size_t b = 0; b < bodies.size(); ++b) {
+          BodyRecord& r = body_records[b];
+          r.correctors += reports[b].iteration;
+          if (!reports[b].converged) {
+            ++r.unconverged_steps;
+            // Corrections that grow instead of shrinking: the iteration
+            // diverges (plain fixed point on a light body, appendix B).
+            if (reports[b].iteration > 1 && reports[b].velocity_increment > first_increment[b])
+              ++r.diverging_steps;
+          }
+          r.last_increment = reports[b].velocity_increment;
+          bodies[b]->accept_step();
+          trajectories[b]->set_iterate(time + flow.dt, bodies[b]->state());
+          trajectories[b]->accept_iterate();
+        }
+        solver.end_step();
+      }
       time += flow.pimple.steady ? 1.0 : flow.dt;
       outer_total += flow.pimple.steady ? 1 : flow.pimple.outer_iterations;
       history << step << ',' << time << ',' << last.velocity_residual[0] << ','
@@ -398,6 +555,19 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       if (mover) {
         history << ',' << update.orphans << ',' << update.receptors << ',' << revived << ','
                 << comm.max(update.seconds);
+      }
+      for (std::size_t b = 0; b < bodies.size(); ++b) {
+        const BodyState& st = bodies[b]->state();
+        const Vec3 v = st.inertial_velocity();
+        const EulerAngles e = st.euler();
+        const Real deg = 180.0 / std::numbers::pi;
+        const Vec6 load = body_load(b);
+        history << ',' << st.position.x() << ',' << st.position.y() << ',' << st.position.z() << ','
+                << v.x() << ',' << v.y() << ',' << v.z() << ',' << e.yaw * deg << ','
+                << e.pitch * deg << ',' << e.roll * deg;
+        for (int k = 0; k < 6; ++k)
+          history << ',' << load[k];
+        history << ',' << body_records[b].correctors << ',' << body_records[b].last_increment;
       }
       history << "\n";
       max_continuity = std::max(max_continuity, last.continuity_error);
@@ -523,6 +693,34 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     m["pitch_deg"] = e.pitch * deg;
     m["roll_deg"] = e.roll * deg;
     j["motion"] = m;
+  }
+  if (!bodies.empty()) {
+    Json list = Json::array();
+    const int steps_run = std::max(1, std::min(step, flow.steps) - first_step + 1);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const BodyState& st = bodies[b]->state();
+      const EulerAngles e = st.euler();
+      const Real deg = 180.0 / std::numbers::pi;
+      Json o = Json::object();
+      o["name"] = flow.bodies[b].name;
+      Json position = Json::array(), velocity = Json::array();
+      const Vec3 v = st.inertial_velocity();
+      for (int k = 0; k < 3; ++k) {
+        position.push_back(st.position[k]);
+        velocity.push_back(v[k]);
+      }
+      o["position"] = position;
+      o["velocity"] = velocity;
+      o["yaw_deg"] = e.yaw * deg;
+      o["pitch_deg"] = e.pitch * deg;
+      o["roll_deg"] = e.roll * deg;
+      o["corrector"] = flow.bodies[b].integrator.corrector;
+      o["correctors_per_step"] = static_cast<double>(body_records[b].correctors) / steps_run;
+      o["unconverged_steps"] = body_records[b].unconverged_steps;
+      o["diverging_steps"] = body_records[b].diverging_steps;
+      list.push_back(o);
+    }
+    j["bodies"] = list;
   }
   j["time_loop_wall_s"] = wall;
   j["pressure_iterations_per_step"] =

@@ -76,10 +76,13 @@ std::vector<std::vector<Index>> overlap_ghosts(const CompositeGrid& composite,
   const auto n_samples = static_cast<long long>(std::ceil(end_time / dt - 1e-9));
   for (long long k = 0; k <= n_samples; ++k)
     times.push_back(std::min(static_cast<Real>(k) * dt, end_time));
+  // A free body's grid may go anywhere.
+  std::vector<char> anywhere(static_cast<std::size_t>(n_grids), 0);
   std::vector<std::vector<RigidTransform>> placed(static_cast<std::size_t>(n_grids));
   for (int g = 0; g < n_grids; ++g) {
+    anywhere[g] = motions[g] && motions[g]->type == "free";
     for (const Real time : times)
-      placed[g].push_back(displacement_of(motions[g], time));
+      placed[g].push_back(anywhere[g] ? RigidTransform{} : displacement_of(motions[g], time));
   }
   // The box of each rank's cell centres of each grid, at t = 0.
   std::vector<Box> own(static_cast<std::size_t>(n_ranks * n_grids));
@@ -117,7 +120,11 @@ std::vector<std::vector<Index>> overlap_ghosts(const CompositeGrid& composite,
           continue;  // grids that stay put donate what the t = 0 assembly found
         // Where rank r's cells of grid a come, seen from grid b at t = 0.
         Box reach;
-        for (std::size_t k = 0; k < times.size(); ++k) {
+        if (anywhere[a] || anywhere[b]) {
+          reach.add(Vec3::Constant(std::numeric_limits<Real>::lowest() / 4));
+          reach.add(Vec3::Constant(std::numeric_limits<Real>::max() / 4));
+        }
+        for (std::size_t k = 0; k < times.size() && !(anywhere[a] || anywhere[b]); ++k) {
           reach.add(mine.mapped(placed[a][k]).mapped(placed[b][k].inverse()));
         }
         const Vec3 pad = Vec3::Constant(1e-9 * std::max(1.0, (reach.hi - reach.lo).norm()));
@@ -178,10 +185,18 @@ MovingOverset::MovingOverset(std::vector<OversetGrid> descriptors,
     m_local_of.emplace(t.cell_global_ids[c], c);
 }
 
-std::vector<Vec3> MovingOverset::points_at(Real time) const {
+std::vector<RigidTransform> MovingOverset::displacements(Real time) const {
   std::vector<RigidTransform> d;
   for (const GridMotion* m : m_motions)
     d.push_back(displacement_of(m, time));
+  return d;
+}
+
+std::vector<Vec3> MovingOverset::points_at(Real time) const {
+  return points_at(displacements(time));
+}
+
+std::vector<Vec3> MovingOverset::points_at(const std::vector<RigidTransform>& d) const {
   std::vector<Vec3> points = m_local.topology.points;
   for (std::size_t p = 0; p < points.size(); ++p) {
     const std::int32_t z = m_point_zone[p];
@@ -192,6 +207,11 @@ std::vector<Vec3> MovingOverset::points_at(Real time) const {
 }
 
 void MovingOverset::move(PimpleSolver& solver, Real from, Real to) const {
+  move_between(solver, displacements(from), displacements(to));
+}
+
+void MovingOverset::move_between(PimpleSolver& solver, const std::vector<RigidTransform>& from,
+                                 const std::vector<RigidTransform>& to) const {
   const MeshTopology& t = m_local.topology;
   const std::vector<Real> swept = swept_volumes(t, points_at(from), points_at(to));
   const std::vector<std::int32_t>& zone = solver.overset().zone;
@@ -204,8 +224,7 @@ void MovingOverset::move(PimpleSolver& solver, Real from, Real to) const {
       if (zone[t.owner[f]] == static_cast<std::int32_t>(g))
         mine[f] = swept[f];
     }
-    const RigidTransform step =
-        m_motions[g]->displacement(to) * m_motions[g]->displacement(from).inverse();
+    const RigidTransform step = to[g] * from[g].inverse();
     solver.move_rigidly(step, mine, static_cast<std::int32_t>(g));
   }
 }

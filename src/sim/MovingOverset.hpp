@@ -45,7 +45,10 @@ struct OversetUpdate {
 /// cells of every other grid whose centres come within the box swept by the
 /// rank's cells of a grid, with `layers` face layers around them (the
 /// interpolation stencil). `motions[g]` is grid g's motion or null;
-/// `cell_rank` as partition_composite makes it. Collective-free.
+/// `cell_rank` as partition_composite makes it. A grid whose motion is a
+/// free body's (type "free": not known in advance) may go anywhere: every
+/// cell of the grids it can overlap is a ghost of the ranks holding its
+/// cells, and the other way round. Collective-free.
 std::vector<std::vector<Index>> overlap_ghosts(const CompositeGrid& composite,
                                                const std::vector<int>& cell_rank, int n_ranks,
                                                const std::vector<const GridMotion*>& motions,
@@ -68,6 +71,12 @@ class MovingOverset {
   /// them at `from` to where it has them at `to` (mesh-motion fluxes from
   /// the faces' swept volumes: PimpleSolver::move_rigidly).
   void move(PimpleSolver& solver, Real from, Real to) const;
+  /// The same between two sets of displacements from t = 0 (one per grid;
+  /// a free body's corrector moves its grids within a step).
+  void move_between(PimpleSolver& solver, const std::vector<RigidTransform>& from,
+                    const std::vector<RigidTransform>& to) const;
+  /// Each grid's displacement from t = 0 at `time` (identity if it stays).
+  std::vector<RigidTransform> displacements(Real time) const;
   /// Assembles the grids where the motions have them at `time`. `geometry`
   /// is the solver's (cells where they are now) and `previous` the coupling
   /// in force. Throws InputError when orphans exceed the limit (naming the
@@ -75,6 +84,8 @@ class MovingOverset {
   OversetUpdate reassemble(Real time, const FvGeometry& geometry, const OversetRows& previous);
   /// The local mesh's points where the grids are at `time`.
   std::vector<Vec3> points_at(Real time) const;
+  /// The same for given displacements.
+  std::vector<Vec3> points_at(const std::vector<RigidTransform>& displacement) const;
   /// Grid g's motion, or null.
   const GridMotion* motion(int g) const { return m_motions[static_cast<std::size_t>(g)]; }
   const std::vector<OversetGrid>& descriptors() const { return m_descriptors; }

@@ -52,3 +52,8 @@ set_tests_properties(flow-verification-long PROPERTIES LABELS "long" ENVIRONMENT
 add_test(NAME moving-grids COMMAND ${OVERSEA_PYTHON} -m unittest -v test_moving
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(moving-grids PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)
+
+# Free bodies coupled to the flow (issue 5).
+add_test(NAME free-bodies COMMAND ${OVERSEA_PYTHON} -m unittest -v test_bodies
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(free-bodies PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)

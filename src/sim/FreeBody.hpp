@@ -1,0 +1,65 @@
+#pragma once
+// Free bodies of a case (issue 5): the `bodies:` section. Each body carries
+// one or more component grids, which move rigidly with it; its loads are the
+// pressure and viscous forces on every wall patch of those grids, and its
+// motion follows from the 6-DOF equations (bodies/), integrated by the BDF2
+// predictor–corrector inside every flow time step.
+//
+//   bodies:
+//     - name: cylinder
+//       grids: [cylinder]          # the grids that move with it
+//       origin: [0, 0, 0]          # body origin at t = 0 [m], inertial (default:
+//                                  # the first grid's placement)
+//       mass: 392.7                # [kg]
+//       centre_of_gravity: [0, 0, 0]   # from the origin, body axes [m]
+//       inertia: [10, 10, 10]      # Ix, Iy, Iz about the origin [kg m^2]
+//       volume: 0.0785             # displaced [m^3] (buoyancy; default 0)
+//       centre_of_buoyancy: [0, 0, 0]  # default: the centre of gravity
+//       gravity: 9.80665           # along inertial +z (z down, seed axes)
+//       velocity: [0, 0, 0, 0, 0, 0]   # initial u v w p q r, body axes
+//       free: [surge, heave]       # free DOFs (default all six)
+//       external_force: [0, 0, 0]  # constant push, inertial axes [N]
+//       integrator:
+//         corrector: newton        # or relaxed-fixed-point
+//         relaxation: 0.5          # fixed point's gamma (1: plain)
+//         min_correctors: 2
+//         max_correctors: 3
+//         fluid_iterations: 2      # flow outer iterations between correctors
+//         position_tolerance: 1.0e-6
+//         angle_tolerance: 1.0e-4
+//         added_mass: [m11 .. m66] # diagonal of Newton's added-mass estimate
+//         # or equivalent_spheroid: {length, diameter}
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bodies/BodyState.hpp"
+#include "bodies/DofMask.hpp"
+#include "bodies/IntegratorOptions.hpp"
+#include "bodies/MassProperties.hpp"
+#include "core/CaseSection.hpp"
+
+namespace oversea {
+
+/// One free body as the case gives it.
+struct FreeBodySpec {
+  std::string name;
+  std::vector<std::string> grids;
+  std::optional<Vec3> origin;  ///< absent: the first grid's placement
+  MassProperties mass;
+  DofMask dofs;
+  IntegratorOptions integrator;
+  int fluid_iterations = 2;  ///< outer iterations between correctors
+  Vec6 velocity = Vec6::Zero();
+  Vec3 external_force = Vec3::Zero();  ///< inertial axes [N]
+  std::string where;                   ///< file:line of the entry
+};
+
+/// Reads the optional `bodies:` list; the fluid's `density` enters the
+/// buoyancy. Throws InputError naming file, line and key for bad or
+/// inconsistent input (mass not positive, inertia not positive definite,
+/// duplicate names, a grid in two bodies).
+std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density);
+
+}  // namespace oversea

@@ -1,0 +1,133 @@
+"""Free bodies coupled to the flow through the command (issue 5): a light
+body whose Newton corrector converges where the plain fixed point diverges,
+a free body on an O-grid moving over a background giving the one-rank
+answer on two ranks, and clear errors for inconsistent bodies."""
+import json
+import pathlib
+import shutil
+import tempfile
+import textwrap
+import unittest
+
+from test_cli import SOURCE, run, tight_linear_tolerances
+
+LIGHT_BODY = SOURCE / "cases/verification/light-body.yaml"
+
+# The light cylinder on an O-grid over a background, both turned into the
+# x-z plane (z down): re-assembled at every corrector.
+OVERSET_BODY = textwrap.dedent("""\
+    name: light-body-overset
+    grids:
+      - name: background
+        generator: {type: cartesian-box, min: [-6.0, -6.0, -0.05], max: [6.0, 4.0, 0.05],
+                    cells: [60, 50, 1], two_d: true}
+        transform: {roll_deg: 90}
+        patches:
+          x_min: {type: far-field}
+          x_max: {type: far-field}
+          y_min: {type: far-field}
+          y_max: {type: far-field}
+      - name: cylinder
+        generator: {type: circle-o-grid, radius: 0.5, outer_radius: 1.5, n_around: 48,
+                    first_cell_height: 0.03, growth_ratio: 1.15, thickness: 0.1}
+        transform: {roll_deg: 90}
+        patches:
+          wall: {type: wall}
+          outer: {type: overset}
+    bodies:
+      - name: cylinder
+        grids: [cylinder]
+        mass: 0.0392699
+        inertia: [0.00249, 0.00491, 0.00249]
+        volume: 0.0785398
+        free: [surge, heave]
+        integrator:
+          added_mass: [0.0785398, 0.0, 0.0785398, 0.0, 0.0, 0.0]
+          max_correctors: 4
+    flow:
+      kinematic_viscosity: 0.1
+    time:
+      mode: transient
+      dt: 0.02
+      steps: 20
+    """)
+
+
+class FreeBodyTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-bodies-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def test_newton_converges_where_the_plain_fixed_point_diverges(self):
+        # Mass ratio 0.5, added mass twice the body's: appendix B's gain 2.
+        out = self.tmp / "light"
+        r = run("run", LIGHT_BODY, "--out", out, "--set", "time.steps=20")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        self.assertTrue(flow["newton_converged"], flow)
+        self.assertTrue(flow["fixed_point_diverged"], flow)
+        self.assertAlmostEqual(flow["mass_ratio"], 0.5, delta=1e-6)
+        body = flow["bodies"][0]
+        self.assertLessEqual(body["correctors_per_step"], 3.0)
+        # It rises (z down): buoyancy twice its weight, accelerating at about
+        # g/3 at first, less once the flow's drag and history act on it.
+        vz = body["velocity"][2]
+        self.assertLess(vz, -0.3)
+        self.assertGreater(vz, -9.80665 / 3 * 0.2)
+        self.assertAlmostEqual(body["position"][0], 0.0, delta=1e-6)  # no side force
+        self.assertEqual(body["velocity"][1], 0.0)  # sway is not free
+
+    def test_a_free_body_over_a_background_gives_the_one_rank_answer(self):
+        case = self.tmp / "overset.yaml"
+        case.write_text(OVERSET_BODY)
+        states = []
+        for ranks in (None, 2):
+            out = self.tmp / f"b{ranks}"
+            r = run("run", case, "--out", out, *tight_linear_tolerances(), mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            flow = json.loads((out / "summary.json").read_text())["flow"]
+            self.assertEqual(flow["max_orphans"], 0)
+            body = flow["bodies"][0]
+            states.append(body["position"] + body["velocity"])
+            header = (out / "history.csv").read_text().splitlines()[0].split(",")
+            for column in ("cylinder_z", "cylinder_vz", "cylinder_Z", "cylinder_correctors"):
+                self.assertIn(column, header)
+        self.assertLess(states[0][2], -0.05)  # it rose
+        for a, b in zip(*states):
+            self.assertAlmostEqual(a, b, delta=1e-9 * max(1.0, abs(a)))
+
+    def test_inconsistent_bodies_are_refused_before_the_first_step(self):
+        text = LIGHT_BODY.read_text()
+        cases = {
+            "mass: 0.0392699": ("mass: -1.0", "mass"),
+            "inertia: [0.00249, 0.00491, 0.00249]": ("inertia: [0.001, 0.01, 0.001]", "inertia"),
+            "grids: [cylinder]": ("grids: [hull]", "no grid 'hull'"),
+            "free: [surge, heave]": ("free: [surge, hover]", "unknown degree of freedom 'hover'"),
+        }
+        for old, (new, message) in cases.items():
+            case = self.tmp / "bad.yaml"
+            case.write_text(text.replace(old, new))
+            r = run("run", case, "--out", self.tmp / "bad")
+            self.assertEqual(r.returncode, 2, (new, r.stderr))
+            self.assertIn(message, r.stderr)
+            self.assertIn("bad.yaml", r.stderr)
+        # A body whose grid has no wall takes no load from the flow.
+        case = self.tmp / "nowall.yaml"
+        case.write_text(text.replace("wall: {type: wall}", "wall: {type: slip}"))
+        r = run("run", case, "--out", self.tmp / "nw")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("no wall patch", r.stderr)
+        # A grid with a motion of its own cannot also move with a body.
+        case = self.tmp / "both.yaml"
+        case.write_text(text.replace("      outer: {type: far-field}\n",
+                                     "      outer: {type: far-field}\n"
+                                     "    motion: {type: constant-velocity, velocity: [1, 0, 0]}\n"))
+        r = run("run", case, "--out", self.tmp / "both")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("has a motion: of its own", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
