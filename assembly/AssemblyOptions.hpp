@@ -37,6 +37,10 @@ struct AssemblyOptions {
   /// overlaps amplify interpolation errors (Chesshire & Henshaw 1990), which
   /// is why the higher degree exists.
   int interpolation_degree = 1;
+  /// Bodies whose surfaces come closer than this [m] are in contact: a run
+  /// stops there (exit status 4), and a case whose bodies start so close is
+  /// refused. 0: only touching or crossing surfaces.
+  Real contact_clearance = 0.0;
 };
 
 }  // namespace oversea

@@ -22,6 +22,8 @@ AssemblyOptions read_assembly_options(const CaseSection& root) {
     o.implicit_hole_cutting = s->optional<bool>("implicit_hole_cutting", o.implicit_hole_cutting);
     o.interpolation_degree =
         s->choice("interpolation", {"linear", "quadratic"}, "linear") == "quadratic" ? 2 : 1;
+    o.contact_clearance =
+        s->optional<double>("contact_clearance", o.contact_clearance, Range::non_negative());
     s->finish();
   }
   return o;

@@ -9,6 +9,7 @@
 #include "core/CaseFile.hpp"
 #include "core/Error.hpp"
 #include "linalg/LinearSolver.hpp"
+#include "sim/BodyContact.hpp"
 #include "sim/BuildInfo.hpp"
 #include "sim/CaseAssembly.hpp"
 #include "sim/ComponentGrid.hpp"
@@ -192,6 +193,15 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
   summary["ranks"] = comm.size();
   summary["status"] = "running";
   try {
+    {
+      // Bodies that start in contact: before the assembly, which would
+      // only see orphans between them.
+      std::vector<RigidTransform> placement;
+      for (const ComponentGrid& g : grids)
+        placement.push_back(g.transform);
+      BodyContact(grids, body_labels(grids, flow ? flow->bodies : std::vector<FreeBodySpec>{}))
+          .require_apart(placement, assembly_options.contact_clearance);
+    }
     std::unique_ptr<CaseAssembly> assembly;
     if (needs_assembly(grids)) {
       assembly =

@@ -13,6 +13,7 @@
 #include "flow/PimpleSolver.hpp"
 #include "mesh/Partition.hpp"
 #include "mesh/SweptVolume.hpp"
+#include "sim/BodyContact.hpp"
 #include "sim/BodyDrag.hpp"
 #include "sim/CylinderMetrics.hpp"
 #include "sim/FlowCheckpoint.hpp"
@@ -137,6 +138,13 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       grids[k].motion = free;
     body_grids.push_back(std::move(mine));
   }
+  // Bodies that must not touch (that they start apart, `execute` checks
+  // before the first assembly): every grid with a body surface.
+  std::vector<RigidTransform> placement_at_start;
+  for (const ComponentGrid& g : grids)
+    placement_at_start.push_back(g.transform);
+  const BodyContact contact(grids, body_labels(grids, flow.bodies));
+  const Real contact_limit = options.assembly_options.contact_clearance;
   // Grids moving with a prescribed motion or a body: alone, or in an
   // overset case, assembled again every step.
   bool moving_overset = false;
@@ -335,6 +343,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     history_header << ",fringe_imbalance";
   if (mover)
     history_header << ",orphans,receptors,revived_cells,assembly_s";
+  const bool check_contact = moving_overset && contact.n_pairs() > 0;
+  for (std::size_t k = 0; check_contact && k < contact.n_pairs(); ++k)
+    history_header << ",clearance_" << contact.pair_name(k);
+  std::vector<Real> min_clearance(contact.n_pairs(), std::numeric_limits<Real>::infinity()),
+      min_clearance_time(contact.n_pairs(), 0.0);
   for (const FreeBodySpec& spec : flow.bodies) {
     for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "yaw_deg", "pitch_deg", "roll_deg", "X",
                           "Y", "Z", "K", "M", "N", "correctors", "increment"})
@@ -556,6 +569,25 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         history << ',' << update.orphans << ',' << update.receptors << ',' << revived << ','
                 << comm.max(update.seconds);
       }
+      // Clearance between the bodies where the step left them.
+      std::optional<std::size_t> touching;
+      std::vector<Real> gap;
+      if (check_contact) {
+        std::vector<RigidTransform> placed = placement_at_start;
+        const std::vector<RigidTransform> d = mover->displacements(time);
+        for (std::size_t g = 0; g < placed.size(); ++g)
+          placed[g] = d[g] * placed[g];
+        gap = contact.clearances(placed);
+        for (std::size_t k = 0; k < gap.size(); ++k) {
+          history << ',' << gap[k];
+          if (gap[k] < min_clearance[k]) {
+            min_clearance[k] = gap[k];
+            min_clearance_time[k] = time;
+          }
+          if (gap[k] <= contact_limit && !touching)
+            touching = k;
+        }
+      }
       for (std::size_t b = 0; b < bodies.size(); ++b) {
         const BodyState& st = bodies[b]->state();
         const Vec3 v = st.inertial_velocity();
@@ -570,6 +602,13 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         history << ',' << body_records[b].correctors << ',' << body_records[b].last_increment;
       }
       history << "\n";
+      if (touching) {
+        const std::size_t k = *touching;
+        throw ContactError("bodies '" + contact.first(k) + "' and '" + contact.second(k) +
+                           "' are in contact at t = " + fixed(time) + " s (step " +
+                           std::to_string(step) + "): their surfaces are " + fixed(gap[k]) +
+                           " m apart (assembly.contact_clearance " + fixed(contact_limit) + " m)");
+      }
       max_continuity = std::max(max_continuity, last.continuity_error);
       max_fringe = std::max(max_fringe, last.fringe_imbalance);
       const Real worst = std::max({last.velocity_residual[0], last.velocity_residual[1],
@@ -614,6 +653,15 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         break;
       }
     }
+  } catch (const ContactError& e) {
+    // The state where they touched, for ParaView and the history.
+    if (comm.rank() == 0)
+      write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
+    PvdCollection contact_series;
+    write_fields(out.vtk(), grid.name + "_contact", points_at(time), local, solver.state(),
+                 solver.overset(), comm, contact_series, time, step);
+    throw ContactError(std::string(e.what()) + "; the fields are in " +
+                       (out.vtk() / (grid.name + "_contact_flow.pvd")).string());
   } catch (const NumericalError& e) {
     // Keep the state before the failing step, where ParaView can find it.
     if (comm.rank() == 0)
@@ -661,6 +709,20 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     }
     j["fringe_mass_balance"] = fringe;
     j["max_fringe_imbalance"] = max_fringe;
+  }
+  if (check_contact) {
+    Json list = Json::array();
+    for (std::size_t k = 0; k < contact.n_pairs(); ++k) {
+      Json o = Json::object();
+      Json names = Json::array();
+      names.push_back(contact.first(k));
+      names.push_back(contact.second(k));
+      o["bodies"] = names;
+      o["clearance"] = min_clearance[k];
+      o["time"] = min_clearance_time[k];
+      list.push_back(o);
+    }
+    j["min_clearance"] = list;
   }
   if (mover) {
     // Re-assembly every step: the worst it met and what it cost.

@@ -213,6 +213,31 @@ class MovingGridTest(unittest.TestCase):
         # drawn up (the sign change of the interaction force).
         self.assertLess(min(fy[40:75]), 0.0)
         self.assertGreater(max(fy[75:]), 0.0)
+        # FCL's clearance: hull bottom at y = 0.5 m, submarine top at
+        # -0.55 m, less the facets' sagitta.
+        (pair,) = flow["min_clearance"]
+        self.assertEqual(pair["bodies"], ["ship", "submarine"])
+        self.assertAlmostEqual(pair["clearance"], 1.05, delta=0.01)
+        self.assertAlmostEqual(pair["time"], 3.0, delta=0.05)
+        self.assertIn("clearance_ship|submarine", header)
+
+    def test_bodies_in_contact_stop_the_run_or_are_refused(self):
+        case = SOURCE / "cases/verification/two-body-passing.yaml"
+        # On a collision course, stopped at 0.1 m with exit status 4.
+        out = self.tmp / "collide"
+        r = run("run", case, "--out", out,
+                "--set", "grids.submarine.transform.translation=[3.0, 0.3, 0.0]",
+                "--set", "time.dt=0.04", "--set", "time.steps=200",
+                "--set", "assembly.contact_clearance=0.1")
+        self.assertEqual(r.returncode, 4, r.stderr)
+        self.assertIn("bodies 'ship' and 'submarine' are in contact at t = 4.92", r.stderr)
+        self.assertTrue((out / "vtk" / "overset_contact_flow.pvd").exists())
+        self.assertEqual(json.loads((out / "summary.json").read_text())["exit_status"], 4)
+        # Overlapping at the start: refused before anything is assembled.
+        r = run("run", case, "--out", self.tmp / "overlap",
+                "--set", "grids.submarine.transform.translation=[-4.5, 0.5, 0.0]")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("start in contact", r.stderr)
 
     def test_what_moving_grids_do_not_do_yet_is_refused(self):
         r = run("run", OSCILLATING, "--out", self.tmp / "o", *COARSE_OSCILLATING,
