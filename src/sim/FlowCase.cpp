@@ -139,9 +139,9 @@ FlowCase read_flow_case(const CaseSection& root) {
 
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type =
-        v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
-                           "taylor-green", "uniform-flow", "frame-comparison", "light-body"});
+    spec.type = v->choice(
+        "type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere", "taylor-green",
+                 "uniform-flow", "frame-comparison", "light-body", "settling-sphere"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -183,6 +183,13 @@ FlowCase read_flow_case(const CaseSection& root) {
         throw InputError(v->where("type") + ": " + v->path() +
                          ": the light-body comparison integrates a free body (bodies:) in "
                          "time.mode: transient");
+      }
+    } else if (spec.type == "settling-sphere") {
+      spec.body = v->required<std::string>("body");
+      spec.reference_velocity = v->required<double>("reference_velocity", Range::positive());
+      if (c.pimple.steady || !root.has("bodies")) {
+        throw InputError(v->where("type") + ": " + v->path() +
+                         ": a settling sphere is a free body (bodies:) in time.mode: transient");
       }
     } else if (spec.type == "taylor-green") {
       spec.levels = v->optional<int>("levels", 3, Range::between(3, 6));

@@ -17,7 +17,8 @@ namespace oversea {
 /// A comparison against published data computed at the end of a run.
 struct VerificationSpec {
   /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green,
-  /// uniform-flow, frame-comparison (wall, analysis_start), light-body
+  /// uniform-flow, frame-comparison (wall, analysis_start), light-body,
+  /// settling-sphere (body, reference_velocity)
   std::string type;
   int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
@@ -32,6 +33,9 @@ struct VerificationSpec {
   /// wall face nearest the probe (Schäfer & Turek's front and rear points).
   std::vector<Vec3> pressure_probes;
   Vec3 centre = Vec3::Zero();  ///< cylinder: a point on its axis (wake-length search)
+  /// settling-sphere: the free body and its measured terminal velocity [m/s]
+  std::string body;
+  Real reference_velocity = 0;
 };
 
 /// A Lamb–Oseen vortex about an axis parallel to z added to the initial

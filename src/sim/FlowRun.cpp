@@ -287,10 +287,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     return load;
   };
   struct BodyRecord {
-    int correctors = 0;         // over the run
-    int unconverged_steps = 0;  // max_correctors reached without converging
-    int diverging_steps = 0;    // ... with the corrections growing
-    Real last_increment = 0;    // velocity increment of the last corrector [m/s]
+    int correctors = 0;          // over the run
+    int unconverged_steps = 0;   // max_correctors reached without converging
+    int diverging_steps = 0;     // ... with the corrections growing
+    Real last_increment = 0;     // velocity increment of the last corrector [m/s]
+    Real max_sinking_speed = 0;  // largest inertial velocity along gravity (+z) [m/s]
   };
   std::vector<BodyRecord> body_records(bodies.size());
   // Where the local mesh's points are at a time, for the VTK files.
@@ -425,6 +426,12 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   Index max_orphans = 0;
   std::int64_t max_revived = 0;
   Real max_continuity = 0, max_fringe = 0, assembly_seconds = 0;
+  // What a moving step costs besides the flow: moving the grids (swept
+  // volumes, geometry, new matrices) and the bodies (loads, correctors).
+  double motion_seconds = 0, body_seconds = 0;
+  auto since = [](std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  };
   try {
     for (step = first_step; step <= flow.steps; ++step) {
       last_good = solver.state();
@@ -437,6 +444,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       // and an overset case is assembled again there.
       auto move_grids = [&](const std::vector<RigidTransform>& from,
                             const std::vector<RigidTransform>& to) {
+        const auto t0 = std::chrono::steady_clock::now();
         if (mover) {
           mover->move_between(solver, from, to);
           try {
@@ -449,12 +457,14 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
           max_orphans = std::max(max_orphans, update.orphans);
           max_revived = std::max(max_revived, revived);
           assembly_seconds += comm.max(update.seconds);
+          motion_seconds += since(t0) - update.seconds;
         } else if (motion) {
           const std::vector<Real> swept = swept_volumes(
               local.topology, transform_points(local.topology.points, from[0] * placement),
               transform_points(local.topology.points, to[0] * placement));
           solver.move_rigidly(to[0] * from[0].inverse(), swept);
           grid.transform = to[0] * placement;
+          motion_seconds += since(t0);
         }
       };
       auto displacements_at = [&](Real t) {
@@ -463,8 +473,10 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                         : std::vector<RigidTransform>{};
       };
       const std::vector<RigidTransform> at_start = displacements_at(time);
+      const auto predicted = std::chrono::steady_clock::now();
       for (std::size_t b = 0; b < bodies.size(); ++b)
         trajectories[b]->set_iterate(time + flow.dt, bodies[b]->predict(flow.dt));
+      body_seconds += since(predicted);
       if (mover || motion)
         move_grids(at_start, displacements_at(time + flow.dt));
       if (frame) {
@@ -503,7 +515,9 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
           for (std::size_t b = 0; b < bodies.size(); ++b) {
             if (!more[b] || (k + 1) % flow.bodies[b].fluid_iterations != 0)
               continue;
+            const auto corrected_at = std::chrono::steady_clock::now();
             reports[b] = bodies[b]->correct(body_load(b));
+            body_seconds += since(corrected_at);
             if (reports[b].iteration == 1)
               first_increment[b] = reports[b].velocity_increment;
             trajectories[b]->set_iterate(time + flow.dt, bodies[b]->state());
@@ -527,6 +541,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
           }
           r.last_increment = reports[b].velocity_increment;
           bodies[b]->accept_step();
+          r.max_sinking_speed =
+              std::max(r.max_sinking_speed, bodies[b]->state().inertial_velocity().z());
           trajectories[b]->set_iterate(time + flow.dt, bodies[b]->state());
           trajectories[b]->accept_iterate();
         }
@@ -780,9 +796,23 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       o["correctors_per_step"] = static_cast<double>(body_records[b].correctors) / steps_run;
       o["unconverged_steps"] = body_records[b].unconverged_steps;
       o["diverging_steps"] = body_records[b].diverging_steps;
+      o["max_sinking_speed"] = body_records[b].max_sinking_speed;
       list.push_back(o);
     }
     j["bodies"] = list;
+  }
+  if (mover || motion || !bodies.empty()) {
+    // One moving step's cost, split (slowest rank of each part, per step).
+    const int steps_run = std::max(1, std::min(step, flow.steps) - first_step + 1);
+    const double motion_s = comm.max(motion_seconds), body_s = comm.max(body_seconds);
+    Json c = Json::object();
+    c["total_s"] = wall / steps_run;
+    c["assembly_s"] = assembly_seconds / steps_run;
+    c["grid_motion_s"] = motion_s / steps_run;
+    c["bodies_s"] = body_s / steps_run;
+    c["flow_s"] = (wall - assembly_seconds - motion_s - body_s) / steps_run;
+    c["assembly_fraction"] = wall > 0 ? assembly_seconds / wall : 0.0;
+    j["step_cost"] = c;
   }
   j["time_loop_wall_s"] = wall;
   j["pressure_iterations_per_step"] =
@@ -867,6 +897,25 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     j["max_velocity_deviation"] = comm.max(worst) / speed;
     log.info("uniform flow: max |u - U| / |U| = " +
              fixed(j.at("max_velocity_deviation").number(), 3));
+  }
+  if (flow.verification && flow.verification->type == "settling-sphere") {
+    // ten Cate et al.'s u_inf: the largest settling speed, reached before
+    // the bottom slows the sphere.
+    const auto it =
+        std::find_if(flow.bodies.begin(), flow.bodies.end(),
+                     [&](const FreeBodySpec& b) { return b.name == flow.verification->body; });
+    if (it == flow.bodies.end()) {
+      throw InputError("verification.body: no free body '" + flow.verification->body +
+                       "' in bodies:");
+    }
+    const Real u =
+        body_records[static_cast<std::size_t>(it - flow.bodies.begin())].max_sinking_speed;
+    const Real ref = flow.verification->reference_velocity;
+    j["terminal_velocity"] = u;
+    j["reference_velocity"] = ref;
+    j["terminal_velocity_error"] = (u - ref) / ref;
+    log.info("settling sphere: terminal velocity " + fixed(u, 5) + " m/s, measured " +
+             fixed(ref, 5) + " m/s (" + fixed(100 * (u - ref) / ref, 3) + " %)");
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =

@@ -1,0 +1,71 @@
+# Settling sphere, ten Cate et al. (2002) case E2 (issue 5;
+# ../shared/reference/ten_cate_2002.json): a nylon sphere (d = 15 mm,
+# 1120 kg/m^3) released from rest 127.5 mm above the bottom of a closed
+# 100 x 100 x 160 mm container of silicon oil (rho 965 kg/m^3, mu 0.212
+# Pa s, so nu = 0.0002197 m^2/s), settles under gravity. Measured terminal
+# velocity 0.06 m/s (Re 4.1). Axes as in the seed: z down, the container's
+# top at z = 0 and its bottom at z = 0.16 m, gravity along +z.
+# The sphere's O-grid (to r = 20 mm) moves with it over a Cartesian
+# background of 2.5 mm cells with no-slip walls; every corrector re-assembles
+# the two. Its weight and buoyancy are added analytically; the flow gives
+# the rest (drag, added mass, history). Newton's Jacobian takes the added
+# mass of a sphere, half the displaced fluid's.
+# verification settling-sphere: terminal_velocity, the largest settling
+# speed (before the bottom slows it), against reference_velocity; the issue
+# asks within 5 %.
+# summary.json: flow.terminal_velocity, flow.reference_velocity,
+# flow.terminal_velocity_error, flow.bodies
+name: settling-sphere-e2
+description: ten Cate et al. (2002) E2, a sphere settling in a closed container, Re 4.1
+grids:
+  - name: container
+    generator:
+      type: cartesian-box
+      min: [-0.05, -0.05, 0.0]
+      max: [0.05, 0.05, 0.16]
+      cells: [40, 40, 64]
+    patches:
+      x_min: {type: wall}
+      x_max: {type: wall}
+      y_min: {type: wall}
+      y_max: {type: wall}
+      z_min: {type: wall}
+      z_max: {type: wall}
+  - name: sphere
+    generator:
+      type: sphere-o-grid
+      radius: 0.0075
+      outer_radius: 0.02
+      n_per_edge: 12
+      first_cell_height: 0.0003
+      growth_ratio: 1.15
+    transform: {translation: [0.0, 0.0, 0.0325]}
+    patches:
+      wall: {type: wall}
+      outer: {type: overset}
+bodies:
+  - name: sphere
+    grids: [sphere]
+    mass: 1.979203e-03
+    inertia: [4.453208e-08, 4.453208e-08, 4.453208e-08]
+    volume: 1.767146e-06
+    gravity: 9.81
+    free: [surge, sway, heave]
+    integrator:
+      corrector: newton
+      added_mass: [8.526479e-04, 8.526479e-04, 8.526479e-04, 0.0, 0.0, 0.0]
+      max_correctors: 4
+flow:
+  density: 965
+  kinematic_viscosity: 2.196891e-04
+time:
+  mode: transient
+  scheme: bdf2
+  dt: 0.005
+  steps: 200
+output:
+  interval: 50
+verification:
+  type: settling-sphere
+  body: sphere
+  reference_velocity: 0.06
