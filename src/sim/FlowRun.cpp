@@ -125,9 +125,16 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     BodyState start;
     start.position = spec.origin.value_or(grids[mine.front()].transform.translation);
     start.velocity = spec.velocity;
+    MotionSchedule schedule;
+    if (spec.motion) {
+      schedule = std::isfinite(spec.release_time)
+                     ? MotionSchedule::hold_then_release(spec.motion->motion, spec.release_time)
+                     : MotionSchedule::prescribed(spec.motion->motion);
+    }
     bodies.push_back(std::make_unique<RigidBody>(spec.name, constant_mass(spec.mass), spec.dofs,
-                                                 spec.integrator));
-    bodies.back()->initialise(0.0, start);
+                                                 spec.integrator, schedule));
+    bodies.back()->initialise(0.0, start);  // the motion's state, while held
+    start = bodies.back()->state();
     trajectories.push_back(std::make_shared<BodyTrajectory>(0.0, start));
     GridMotion free;
     free.type = "free";

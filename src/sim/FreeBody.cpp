@@ -1,6 +1,7 @@
 #include "sim/FreeBody.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <set>
 
 #include "bodies/SpheroidAddedMass.hpp"
@@ -75,6 +76,14 @@ std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density
     }
     spec.dofs = DofMask(mask);
     spec.external_force = b.optional<Vec3>("external_force", Vec3::Zero());
+    if (auto motion = b.optional_section("motion")) {
+      spec.motion = read_grid_motion(*motion, spec.origin.value_or(Vec3::Zero()));
+      spec.release_time = b.optional<double>("release_time", std::numeric_limits<Real>::infinity(),
+                                             Range::non_negative());
+    } else if (b.has("release_time")) {
+      throw InputError(b.where("release_time") + ": " + b.path() +
+                       ".release_time: a body is released from a motion; give it motion:");
+    }
     IntegratorOptions& o = spec.integrator;
     if (auto s = b.optional_section("integrator")) {
       o.corrector = s->choice("corrector", corrector_names(), o.corrector);

@@ -19,6 +19,9 @@
 //       velocity: [0, 0, 0, 0, 0, 0]   # initial u v w p q r, body axes
 //       free: [surge, heave]       # free DOFs (default all six)
 //       external_force: [0, 0, 0]  # constant push, inertial axes [N]
+//       motion: {type: constant-velocity, velocity: [1, 0, 0]}  # held on this
+//       release_time: 2.0          # course until then [s], free after it
+//                                  # (motion without release_time: always held)
 //       integrator:
 //         corrector: newton        # or relaxed-fixed-point
 //         relaxation: 0.5          # fixed point's gamma (1: plain)
@@ -39,6 +42,7 @@
 #include "bodies/IntegratorOptions.hpp"
 #include "bodies/MassProperties.hpp"
 #include "core/CaseSection.hpp"
+#include "sim/GridMotion.hpp"
 
 namespace oversea {
 
@@ -53,6 +57,10 @@ struct FreeBodySpec {
   int fluid_iterations = 2;  ///< outer iterations between correctors
   Vec6 velocity = Vec6::Zero();
   Vec3 external_force = Vec3::Zero();  ///< inertial axes [N]
+  /// Held on this course (`motion:`, its centre by default the origin) until
+  /// release_time, free after it; absent: free from the start.
+  std::optional<GridMotion> motion;
+  Real release_time = 0;  ///< +inf when held for the whole run
   std::string where;                   ///< file:line of the entry
 };
 

@@ -98,6 +98,23 @@ class FreeBodyTest(unittest.TestCase):
         for a, b in zip(*states):
             self.assertAlmostEqual(a, b, delta=1e-9 * max(1.0, abs(a)))
 
+    def test_a_body_held_on_its_course_moves_freely_after_release(self):
+        # Held at rest for 0.05 s, then free: it starts to rise only then.
+        out = self.tmp / "held"
+        r = run("run", LIGHT_BODY, "--out", out, "--set", "time.steps=10",
+                "--set", "bodies.cylinder.motion={type: constant-velocity, velocity: [0, 0, 0]}",
+                "--set", "bodies.cylinder.release_time=0.05")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        rows = (out / "history.csv").read_text().splitlines()
+        header = rows[0].split(",")
+        z = [float(row.split(",")[header.index("cylinder_z")]) for row in rows[1:]]
+        self.assertEqual(z[:5], [0.0] * 5)  # t = 0.01 ... 0.05 s: held
+        self.assertTrue(all(a > b for a, b in zip(z[4:], z[5:])), z)  # rising (z down)
+        r = run("run", LIGHT_BODY, "--out", self.tmp / "nomotion",
+                "--set", "bodies.cylinder.release_time=0.05")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("give it motion:", r.stderr)
+
     def test_inconsistent_bodies_are_refused_before_the_first_step(self):
         text = LIGHT_BODY.read_text()
         cases = {
