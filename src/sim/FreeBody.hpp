@@ -61,7 +61,7 @@ struct FreeBodySpec {
   /// release_time, free after it; absent: free from the start.
   std::optional<GridMotion> motion;
   Real release_time = 0;  ///< +inf when held for the whole run
-  std::string where;                   ///< file:line of the entry
+  std::string where;      ///< file:line of the entry
 };
 
 /// Reads the optional `bodies:` list; the fluid's `density` enters the
