@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "bodies/BodyTrajectory.hpp"
+#include "bodies/FrameRelativeMotion.hpp"
 #include "bodies/RigidBody.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
@@ -118,10 +119,6 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
       mine.push_back(static_cast<std::size_t>(it - grids.begin()));
     }
-    if (flow.frame)
-      throw InputError(spec.where + ": body '" + spec.name +
-                       "': free bodies need the inertial "
-                       "frame (remove flow.frame)");
     BodyState start;
     start.position = spec.origin.value_or(grids[mine.front()].transform.translation);
     start.velocity = spec.velocity;
@@ -139,7 +136,13 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     GridMotion free;
     free.type = "free";
     free.centre = start.position;
-    free.motion = trajectories.back();
+    // In a translating frame the grids move with the body less the frame
+    // (the loads need no correction: the apparent force is a body force,
+    // so the frame's pressure is the inertial one).
+    if (flow.frame)
+      free.motion = std::make_shared<FrameRelativeMotion>(trajectories.back(), flow.frame->motion);
+    else
+      free.motion = trajectories.back();
     free.rotates = true;
     for (const std::size_t k : mine)
       grids[k].motion = free;

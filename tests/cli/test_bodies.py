@@ -115,6 +115,31 @@ class FreeBodyTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("give it motion:", r.stderr)
 
+    def test_the_same_free_body_in_a_translating_frame_follows_the_same_path(self):
+        # The light cylinder solved in the inertial frame and in a frame
+        # oscillating by (0.2, 0, 0.1) m at 0.5 Hz (up to 2 m/s^2): its
+        # grid then moves with the body less the frame, the fluid gets the
+        # apparent force. The inertial trajectories must agree (z 7e-6 m
+        # apart after 0.3 s when this was written, of 0.091 m risen).
+        case = self.tmp / "light.yaml"
+        text = LIGHT_BODY.read_text()
+        case.write_text(text[:text.index("verification:")])
+        bodies = []
+        for name, extra in (("inertial", []),
+                            ("frame", ["--set", "flow.frame={type: harmonic, "
+                                       "amplitude: [0.2, 0.0, 0.1], frequency: 0.5}"])):
+            out = self.tmp / name
+            r = run("run", case, "--out", out, "--set", "time.steps=30", *extra)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            bodies.append(json.loads((out / "summary.json").read_text())["flow"]["bodies"][0])
+        inertial, frame = bodies
+        rise = abs(inertial["position"][2])
+        self.assertGreater(rise, 0.05)
+        self.assertLess(abs(frame["position"][2] - inertial["position"][2]), 1e-3 * rise)
+        self.assertLess(abs(frame["position"][0] - inertial["position"][0]), 1e-2 * rise)
+        self.assertLess(abs(frame["velocity"][2] - inertial["velocity"][2]),
+                        1e-3 * abs(inertial["velocity"][2]))
+
     def test_inconsistent_bodies_are_refused_before_the_first_step(self):
         text = LIGHT_BODY.read_text()
         cases = {
