@@ -12,7 +12,8 @@
 # mass of a sphere, half the displaced fluid's.
 # verification settling-sphere: terminal_velocity, the largest settling
 # speed (before the bottom slows it), against reference_velocity; the issue
-# asks within 5 %.
+# asks within 5 %. Run to 1.5 s (E1), the sphere still speeding up by
+# 3e-4 m/s per 0.1 s at 0.8 s.
 # summary.json: flow.terminal_velocity, flow.reference_velocity,
 # flow.terminal_velocity_error, flow.bodies
 name: settling-sphere-e1
@@ -55,6 +56,11 @@ bodies:
       corrector: newton
       added_mass: [8.570657e-04, 8.570657e-04, 8.570657e-04, 0.0, 0.0, 0.0]
       max_correctors: 4
+assembly:
+  # A background cell whose centre falls between the sphere's triangulated
+  # surface and its O-grid's curved wall faces finds no donor now and then
+  # (2 cells at t = 0.82 s in E1): it is kept out of the flow as a hole.
+  max_orphans: 20
 flow:
   density: 970
   kinematic_viscosity: 3.845361e-04
@@ -62,7 +68,7 @@ time:
   mode: transient
   scheme: bdf2
   dt: 0.005
-  steps: 100
+  steps: 300
 output:
   interval: 50
 verification:

@@ -55,6 +55,11 @@ bodies:
       corrector: newton
       added_mass: [8.526479e-04, 8.526479e-04, 8.526479e-04, 0.0, 0.0, 0.0]
       max_correctors: 4
+assembly:
+  # A background cell whose centre falls between the sphere's triangulated
+  # surface and its O-grid's curved wall faces finds no donor now and then
+  # (2 cells at t = 0.82 s in E1): it is kept out of the flow as a hole.
+  max_orphans: 20
 flow:
   density: 965
   kinematic_viscosity: 2.196891e-04

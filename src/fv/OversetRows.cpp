@@ -56,6 +56,16 @@ void interpolate_receptors(const OversetRows& rows, std::vector<Real>& x) {
   }
 }
 
+std::vector<int> iblank_of(const OversetRows& rows, Index n) {
+  std::vector<int> out(static_cast<std::size_t>(n), 1);
+  for (Index c = 0; c < n && !rows.role.empty(); ++c) {
+    out[c] = rows.role[c] == OversetRole::field      ? 1
+             : rows.role[c] == OversetRole::receptor ? -1
+                                                     : 0;
+  }
+  return out;
+}
+
 void interpolate_selected(const OversetRows& rows, const std::vector<char>& selected,
                           std::vector<Real>& x) {
   for (std::size_t i = 0; i < rows.receptors.size(); ++i) {

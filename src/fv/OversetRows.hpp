@@ -35,6 +35,10 @@ struct OversetRows {
   bool is_field(Index c) const { return role.empty() || role[c] == OversetRole::field; }
 };
 
+/// iblank of the first `n` local cells, as `oversea mesh` writes it: 1
+/// field, −1 receptor, 0 hole (orphans are holes here).
+std::vector<int> iblank_of(const OversetRows& rows, Index n);
+
 /// The extra couplings the rows add to a matrix's pattern (value 0).
 std::vector<ExtraCoupling> overset_pattern(const OversetRows& rows);
 

@@ -50,14 +50,7 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
   fields.add_vector("velocity", u);
   fields.add_scalar("kinematic_pressure", p);
   if (!overset.role.empty()) {
-    // iblank as in `oversea mesh`: 1 field, 0 hole, −1 receptor.
-    std::vector<double> iblank(t.n_owned_cells);
-    for (Index c = 0; c < t.n_owned_cells; ++c) {
-      iblank[c] = overset.role[c] == OversetRole::field      ? 1.0
-                  : overset.role[c] == OversetRole::receptor ? -1.0
-                                                             : 0.0;
-    }
-    fields.add_scalar("iblank", std::move(iblank));
+    fields.add_integer("iblank", iblank_of(overset, t.n_owned_cells));
   }
   const std::string stem = name + "_" + std::to_string(index);
   std::string file;

@@ -37,13 +37,7 @@ void write_error_field(const std::filesystem::path& vtk_dir, int level, const Gr
   fields.add_vector("error_velocity", error_u);
   fields.add_scalar("error_pressure", error_p);
   if (!overset.role.empty()) {
-    std::vector<int> iblank(t.n_owned_cells);
-    for (Index c = 0; c < t.n_owned_cells; ++c) {
-      iblank[c] = overset.role[c] == OversetRole::field      ? 1
-                  : overset.role[c] == OversetRole::receptor ? -1
-                                                             : 0;
-    }
-    fields.add_integer("iblank", std::move(iblank));
+    fields.add_integer("iblank", iblank_of(overset, t.n_owned_cells));
   }
   // The composite grid is placed already (identity transform).
   const std::string stem = "mms_error_level" + std::to_string(level);

@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 
+#include "MotionConsistency.hpp"
 #include "bodies/HarmonicMotion.hpp"
 #include "core/Error.hpp"
 
@@ -15,15 +16,7 @@ namespace {
 
 constexpr Real pi = std::numbers::pi;
 
-void expect_consistent(const PrescribedMotion& m, Real t, Real tol) {
-  const Real h = 1e-5;
-  const BodyState s = m.state_at(t), p = m.state_at(t + h), n = m.state_at(t - h);
-  EXPECT_LT((s.inertial_velocity() - (p.position - n.position) / (2 * h)).norm(), tol) << t;
-  const Eigen::Quaterniond dq = n.attitude.conjugate() * p.attitude;
-  const Eigen::AngleAxisd aa(dq);
-  EXPECT_LT((Vec3(s.velocity.tail<3>()) - aa.axis() * aa.angle() / (2 * h)).norm(), tol) << t;
-  EXPECT_LT((s.acceleration - (p.velocity - n.velocity) / (2 * h)).norm(), tol) << t;
-}
+using test::expect_consistent;
 
 TEST(HarmonicMotion, DutschInLineOscillation) {
   // KC = U_max T / D = 5, Re = U_max D / ν = 100 with D = 1, U_max = 1:

@@ -92,6 +92,12 @@ TEST(OversetRows, VectorInterpolationSetsReceptorsOnly) {
   EXPECT_EQ(x[2], Vec3(5, 5, 5));
 }
 
+TEST(OversetRows, IblankMarksFieldReceptorAndHole) {
+  Chain c;
+  EXPECT_EQ(iblank_of(c.rows, 4), (std::vector<int>{1, -1, 0, 1}));
+  EXPECT_EQ(iblank_of(OversetRows{}, 2), (std::vector<int>{1, 1}));
+}
+
 TEST(OversetRows, NoRowsLeaveTheMatrixAlone) {
   Chain c;
   const FaceMatrix before = c.m;
