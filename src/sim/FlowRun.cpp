@@ -182,10 +182,10 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   std::vector<std::size_t> patch_grid, patch_local;
   for (const ComponentGrid& g : grids) {
     grid_motion.push_back(g.motion ? &*g.motion : nullptr);
-    patch_motion.insert(patch_motion.end(), g.patches.size(), grid_motion.back());
     for (std::size_t p = 0; p < g.patches.size(); ++p) {
       patch_grid.push_back(grid_motion.size() - 1);
       patch_local.push_back(p);
+      patch_motion.push_back(grid_motion.back());
     }
   }
   // Each body's loads: every wall patch of its grids.

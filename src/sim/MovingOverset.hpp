@@ -86,9 +86,6 @@ class MovingOverset {
   std::vector<Vec3> points_at(Real time) const;
   /// The same for given displacements.
   std::vector<Vec3> points_at(const std::vector<RigidTransform>& displacement) const;
-  /// Grid g's motion, or null.
-  const GridMotion* motion(int g) const { return m_motions[static_cast<std::size_t>(g)]; }
-  const std::vector<OversetGrid>& descriptors() const { return m_descriptors; }
 
  private:
   std::vector<OversetGrid> m_descriptors;
