@@ -19,6 +19,38 @@ Vec13 rate_of(const BodyState& s) {
   return rate;
 }
 
+// Eigen's fixed-size vectors are written element by element: the stream
+// takes only trivially copyable types.
+template <class V>
+void write_vector(BinaryWriter& out, const V& v) {
+  for (int i = 0; i < v.size(); ++i)
+    out.value(v[i]);
+}
+
+template <class V>
+void read_vector(BinaryReader& in, V& v) {
+  for (int i = 0; i < v.size(); ++i)
+    v[i] = in.value<Real>();
+}
+
+void write_state(BinaryWriter& out, const BodyState& s) {
+  write_vector(out, s.position);
+  write_vector(out, s.attitude.coeffs());
+  write_vector(out, s.velocity);
+  write_vector(out, s.acceleration);
+}
+
+BodyState read_state(BinaryReader& in) {
+  BodyState s;
+  read_vector(in, s.position);
+  Vec4 q;
+  read_vector(in, q);
+  s.attitude.coeffs() = q;
+  read_vector(in, s.velocity);
+  read_vector(in, s.acceleration);
+  return s;
+}
+
 }  // namespace
 
 Bdf2PredictorCorrector::Bdf2PredictorCorrector(std::string name, MassSchedule mass,
@@ -194,6 +226,36 @@ void Bdf2PredictorCorrector::set_load_derivatives(const HydrodynamicDerivatives&
   m_options.newton_derivatives = derivatives;
   if (auto* newton = dynamic_cast<NewtonCorrector*>(m_corrector.get()))
     newton->set_load_derivatives(derivatives);
+}
+
+void Bdf2PredictorCorrector::write_checkpoint(BinaryWriter& out) const {
+  require_step(false, "write_checkpoint()");
+  out.tag("bdf2-body-v1");
+  for (const Level* level : {&m_level, &m_previous}) {
+    out.value(level->time);
+    write_vector(out, level->y);
+    write_vector(out, level->rate);
+  }
+  out.value(static_cast<std::int8_t>(m_has_previous));
+  write_state(out, m_state);
+}
+
+void Bdf2PredictorCorrector::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("bdf2-body-v1");
+  for (Level* level : {&m_level, &m_previous}) {
+    level->time = in.value<Real>();
+    read_vector(in, level->y);
+    read_vector(in, level->rate);
+  }
+  m_has_previous = in.value<std::int8_t>() != 0;
+  m_state = read_state(in);
+  require_input(std::isfinite(m_level.time) && m_level.y.allFinite() && m_level.rate.allFinite(),
+                "body '" + m_name + "': the checkpoint's state is not finite");
+  m_properties = m_mass(m_level.time);
+  m_properties.validate(m_name);
+  m_pending = false;
+  m_equations.reset();
+  m_initialised = true;
 }
 
 }  // namespace oversea

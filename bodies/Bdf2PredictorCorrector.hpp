@@ -15,6 +15,7 @@
 #include "bodies/LoadFunction.hpp"
 #include "bodies/MassProperties.hpp"
 #include "bodies/RigidBodyStepEquations.hpp"
+#include "core/BinaryStream.hpp"
 
 namespace oversea {
 
@@ -83,6 +84,14 @@ class Bdf2PredictorCorrector {
   const IntegratorOptions& options() const { return m_options; }
   /// The DOF mask.
   const DofMask& dof_mask() const { return m_mask; }
+
+  /// Writes the time levels and the state between steps (a checkpoint), so
+  /// that read_checkpoint() on an integrator built with the same options
+  /// continues bit for bit. std::logic_error while a step is pending.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote (mass properties re-evaluated at
+  /// the level's time); InputError naming the body on a malformed record.
+  void read_checkpoint(BinaryReader& in);
 
  private:
   struct Level {

@@ -35,6 +35,18 @@ void BodyTrajectory::accept_iterate() {
   m_has_iterate = false;
 }
 
+void BodyTrajectory::resume(Real time, const BodyState& state) {
+  if (!(time > m_times.front()) || same_time(time, m_times.front())) {
+    throw std::logic_error("BodyTrajectory::resume: t = " + std::to_string(time) +
+                           " is not after the first level, t = " + std::to_string(m_times.front()));
+  }
+  m_times.resize(1);
+  m_states.resize(1);
+  m_times.push_back(time);
+  m_states.push_back(state);
+  m_has_iterate = false;
+}
+
 BodyState BodyTrajectory::state_at(Real time) const {
   if (m_has_iterate && same_time(time, m_iterate_time))
     return m_iterate;

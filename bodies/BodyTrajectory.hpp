@@ -21,6 +21,10 @@ class BodyTrajectory : public PrescribedMotion {
   void set_iterate(Real time, const BodyState& state);
   /// Makes the iterate a time level.
   void accept_iterate();
+  /// Continues from `state` at `time` (a restart): keeps the first level,
+  /// where displacements are measured from, and drops every other level
+  /// and any iterate. std::logic_error unless `time` is after the first.
+  void resume(Real time, const BodyState& state);
   /// State at a level's time or the iterate's (to 1e-9 relative);
   /// std::out_of_range for any other time: a free body's future is unknown.
   BodyState state_at(Real time) const override;

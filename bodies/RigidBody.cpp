@@ -95,4 +95,23 @@ const BodyState& RigidBody::state() const {
   return m_prescribed_pending ? m_prescribed_state : m_integrator.state();
 }
 
+void RigidBody::write_checkpoint(BinaryWriter& out) const {
+  if (m_prescribed_pending)
+    throw std::logic_error("body '" + m_name + "': write_checkpoint() while a step is pending");
+  out.tag("rigid-body-v1");
+  out.value(static_cast<std::int8_t>(m_mode));
+  m_integrator.write_checkpoint(out);
+}
+
+void RigidBody::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("rigid-body-v1");
+  const auto mode = in.value<std::int8_t>();
+  m_mode = static_cast<MotionMode>(mode);
+  require_input(m_mode == MotionMode::free || m_mode == MotionMode::prescribed,
+                "body '" + m_name + "': the checkpoint holds an unknown motion mode (" +
+                    std::to_string(mode) + ")");
+  m_prescribed_pending = false;
+  m_integrator.read_checkpoint(in);
+}
+
 }  // namespace oversea

@@ -50,6 +50,13 @@ class RigidBody {
   Bdf2PredictorCorrector& integrator() { return m_integrator; }
   const Bdf2PredictorCorrector& integrator() const { return m_integrator; }
 
+  /// Writes the mode and the integrator's levels between steps (a
+  /// checkpoint); std::logic_error while a step is pending.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote, on a body built from the same
+  /// case: the next step continues bit for bit.
+  void read_checkpoint(BinaryReader& in);
+
  private:
   std::string m_name;
   Bdf2PredictorCorrector m_integrator;

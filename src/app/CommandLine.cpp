@@ -1,5 +1,8 @@
 #include "app/CommandLine.hpp"
 
+#include <stdexcept>
+#include <string>
+
 #include "core/ClosestMatch.hpp"
 #include "core/Error.hpp"
 
@@ -9,9 +12,12 @@ std::string usage_text() {
   return R"(oversea: overset-grid multi-body URANS for ship-submarine interaction
 
 usage:
-  oversea run CASE.yaml [--out DIR] [--restart DIR] [--set key.path=value ...]
+  oversea run CASE.yaml [--out DIR] [--restart DIR] [--stop-after N]
+                      [--set key.path=value ...]
                           run a case; --restart continues the run whose output
-                          directory DIR holds a checkpoint/ (same ranks)
+                          directory DIR holds a checkpoint/ (same ranks);
+                          --stop-after ends after N steps with a checkpoint,
+                          as a batch job's time limit would
   oversea mesh CASE.yaml [--out DIR] [--set key.path=value ...]
                           build and check the grids, write them for ParaView
   oversea check CASE.yaml [--set key.path=value ...]
@@ -72,6 +78,21 @@ CommandLine parse_command_line(const std::vector<std::string>& args) {
       if (cl.command != "run")
         throw InputError("--restart is an option of 'run' only" + hint);
       cl.arguments.restart = value("--restart");
+    } else if (a == "--stop-after") {
+      if (cl.command != "run")
+        throw InputError("--stop-after is an option of 'run' only" + hint);
+      const std::string& n = value("--stop-after");
+      std::size_t used = 0;
+      int steps = 0;
+      try {
+        steps = std::stoi(n, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != n.size() || steps < 1)
+        throw InputError("--stop-after takes a whole number of steps, at least 1; got '" + n + "'" +
+                         hint);
+      cl.arguments.stop_after = steps;
     } else if (a.rfind("-", 0) == 0) {
       throw InputError("unknown option '" + a + "' for '" + cl.command + "'" + hint);
     } else if (cl.command == "demo") {

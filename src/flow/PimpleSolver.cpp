@@ -224,10 +224,26 @@ void read_field(BinaryReader& in, ScalarField& phi, const std::string& name) {
     in.vector_into(phi.bcs[p].value, name + " (patch " + std::to_string(p) + ")");
 }
 
+// Eigen's vectors are not trivially copyable: written as their components.
+void write_vectors(BinaryWriter& out, const std::vector<Vec3>& v) {
+  std::vector<Real> flat(3 * v.size());
+  for (std::size_t k = 0; k < v.size(); ++k)
+    for (int i = 0; i < 3; ++i)
+      flat[3 * k + i] = v[k][i];
+  out.vector(flat);
+}
+
+void read_vectors(BinaryReader& in, std::vector<Vec3>& v, const std::string& name) {
+  std::vector<Real> flat(3 * v.size());
+  in.vector_into(flat, name + " (components)");
+  for (std::size_t k = 0; k < v.size(); ++k)
+    v[k] = Vec3(flat[3 * k], flat[3 * k + 1], flat[3 * k + 2]);
+}
+
 }  // namespace
 
 void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
-  out.tag("pimple-state-v1");
+  out.tag("pimple-state-v2");
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_cells()));
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_faces()));
   out.value(static_cast<std::int64_t>(m_steps_taken));
@@ -243,10 +259,29 @@ void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
   }
   out.vector(m_old_flux);
   out.vector(m_old_old_flux);
+  // Moved grids: where the cells are now (the geometry, moved step by step,
+  // is not recomputed, so a restart gets the very same bits), the last
+  // step's swept volumes (BDF2 mesh fluxes) and the coupling of the last
+  // re-assembly.
+  out.value(static_cast<std::int8_t>(m_moved));
+  if (!m_moved)
+    return;
+  const FvGeometry& g = m_geometry;
+  write_vectors(out, g.cell_centre);
+  write_vectors(out, g.area);
+  write_vectors(out, g.face_centre);
+  write_vectors(out, g.delta);
+  write_vectors(out, g.non_orthogonal);
+  out.vector(m_swept_old);
+  out.vector(m_overset.role);
+  out.vector(m_overset.receptors);
+  out.vector(m_overset.donor_offsets);
+  out.vector(m_overset.donors);
+  out.vector(m_overset.weights);
 }
 
 void PimpleSolver::read_checkpoint(BinaryReader& in) {
-  in.expect_tag("pimple-state-v1");
+  in.expect_tag("pimple-state-v2");
   const auto cells = in.value<std::int64_t>();
   const auto faces = in.value<std::int64_t>();
   if (cells != m_mesh.topology.n_cells() || faces != m_mesh.topology.n_faces()) {
@@ -274,6 +309,48 @@ void PimpleSolver::read_checkpoint(BinaryReader& in) {
   m_old_old_flux.resize(m_state.flux.size());
   in.vector_into(m_old_flux, "face flux (previous step)");
   in.vector_into(m_old_old_flux, "face flux (step before)");
+  m_moved = in.value<std::int8_t>() != 0;
+  if (!m_moved)
+    return;
+  FvGeometry& g = m_geometry;
+  read_vectors(in, g.cell_centre, "cell centres");
+  read_vectors(in, g.area, "face areas");
+  read_vectors(in, g.face_centre, "face centres");
+  read_vectors(in, g.delta, "cell-to-cell vectors");
+  read_vectors(in, g.non_orthogonal, "non-orthogonal corrections");
+  m_ls = make_least_squares_weights(g);
+  m_pressure_ls = make_least_squares_weights(g, m_pressure_ls.use_patch);
+  m_swept_old = in.vector<Real>();
+  if (!m_swept_old.empty() && m_swept_old.size() != static_cast<std::size_t>(g.n_faces))
+    throw InputError("swept volumes for " + std::to_string(m_swept_old.size()) +
+                     " faces; this rank has " + std::to_string(g.n_faces));
+  m_swept.clear();
+  if (m_overset.role.empty()) {
+    if (!in.vector<OversetRole>().empty())
+      throw InputError("the checkpoint holds overset roles, and this run has one grid");
+    in.vector<Index>();
+    in.vector<Index>();
+    in.vector<Index>();
+    in.vector<Real>();
+    return;
+  }
+  in.vector_into(m_overset.role, "overset roles");
+  m_overset.receptors = in.vector<Index>();
+  m_overset.donor_offsets = in.vector<Index>();
+  m_overset.donors = in.vector<Index>();
+  m_overset.weights = in.vector<Real>();
+  const auto n = static_cast<Index>(g.n_cells);
+  bool consistent = m_overset.donor_offsets.size() == m_overset.receptors.size() + 1 &&
+                    m_overset.donor_offsets.front() == 0 &&
+                    m_overset.donor_offsets.back() == static_cast<Index>(m_overset.donors.size()) &&
+                    m_overset.weights.size() == m_overset.donors.size();
+  for (const Index c : m_overset.receptors)
+    consistent = consistent && c >= 0 && c < g.n_owned_cells;
+  for (const Index c : m_overset.donors)
+    consistent = consistent && c >= 0 && c < n;
+  if (!consistent)
+    throw InputError("the checkpoint's overset rows do not fit this rank's cells");
+  choose_reference_cell();
 }
 
 Vec3 PimpleSolver::velocity(Index c) const {
@@ -752,6 +829,7 @@ void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Re
   }
   const std::vector<Vec3> area_before = g.area;
   move_zone_rigidly(g, *zones, zone, step);
+  m_moved = true;
   // Earlier fluxes went through the faces as they were: carry each to the
   // turned face by the change of u_f·S_f with the velocity of its own time
   // level, so φ − u_f·S_f (the Rhie–Chow time correction) is unchanged.

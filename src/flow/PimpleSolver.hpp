@@ -122,8 +122,11 @@ class PimpleSolver {
   void end_step();
 
   /// Writes everything the next step depends on (fields with boundary
-  /// values, fluxes, the two previous time levels, step count, time), so that
-  /// read_checkpoint() on the same grid and partition continues bit for bit.
+  /// values, fluxes, the two previous time levels, step count, time; once
+  /// grids have moved, also where the cells are, the last swept volumes and
+  /// the overset rows in force), so that read_checkpoint() on the same grid
+  /// and partition continues bit for bit. The caller gives the solvers
+  /// matrices with the restored rows' pattern.
   void write_checkpoint(BinaryWriter& out) const;
   /// Restores what write_checkpoint() wrote; throws InputError on a mismatch.
   void read_checkpoint(BinaryReader& in);
@@ -157,6 +160,7 @@ class PimpleSolver {
   // Moving grids: volumes swept in the coming and in the last step (the
   // mesh-motion flux of the step being solved is in m_state).
   std::vector<Real> m_swept, m_swept_old;
+  bool m_moved = false;  // some cell has moved since the start
   int m_steps_taken = 0;
   bool m_step_pending = false;
   Real m_dt = 0;    // of the pending (or last) step

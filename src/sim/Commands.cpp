@@ -252,6 +252,15 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       options.vtk_interval = header.vtk_interval;
       options.checkpoint_interval = header.checkpoint_interval;
       options.restart_from = args.restart;
+      options.stop_after = args.stop_after;
+      const bool comparison =
+          flow->verification && (flow->verification->type == "light-body" ||
+                                 flow->verification->type == "frame-comparison");
+      if (comparison && (args.restart || args.stop_after > 0)) {
+        throw InputError("verification.type " + flow->verification->type +
+                         " compares two runs made side by side, which a checkpoint does not "
+                         "hold: run it from the start, without --restart or --stop-after");
+      }
       options.assembly = assembly.get();
       options.assembly_options = assembly_options;
       if (flow->verification && flow->verification->type == "light-body")

@@ -19,6 +19,7 @@ struct CommandArguments {
   std::optional<std::filesystem::path> out;      ///< --out DIR
   std::vector<std::string> overrides;            ///< --set key.path=value
   std::optional<std::filesystem::path> restart;  ///< --restart DIR (run only)
+  int stop_after = 0;                            ///< --stop-after N (run only; 0: none)
 };
 
 /// `oversea mesh CASE`: build, check, assemble (later) and write the grids.

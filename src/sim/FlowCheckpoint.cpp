@@ -10,7 +10,8 @@
 namespace oversea {
 namespace {
 
-constexpr int format_version = 2;  // 2: pressure-probe samples
+// 2: pressure-probe samples; 3: moving grids and free bodies, run maxima
+constexpr int format_version = 3;
 
 std::filesystem::path rank_file(const std::filesystem::path& dir, int rank) {
   return dir / ("flow_rank" + std::to_string(rank) + ".bin");
@@ -55,6 +56,15 @@ void write_flow_checkpoint(const std::filesystem::path& dir, const PimpleSolver&
   out.vector(progress.sample_cd);
   out.vector(progress.sample_cl);
   out.vector(progress.sample_delta_p);
+  out.value(progress.max_continuity);
+  out.value(progress.max_fringe);
+  out.value(progress.max_orphans);
+  out.value(progress.max_revived);
+  out.vector(progress.min_clearance);
+  out.vector(progress.min_clearance_time);
+  out.vector(progress.body_records);
+  write_vector(out, progress.motion_state);
+  out.value(progress.moving_ghosts_until);
   solver.write_checkpoint(out);
   out.tag("end");
   write_file_atomically(rank_file(dir, comm.rank()), out.bytes());
@@ -71,7 +81,7 @@ void write_flow_checkpoint(const std::filesystem::path& dir, const PimpleSolver&
 }
 
 FlowRunProgress read_flow_checkpoint(const std::filesystem::path& run_dir, PimpleSolver& solver,
-                                     const Communicator& comm) {
+                                     const Communicator& comm, Real moving_ghosts_until) {
   const std::filesystem::path dir = run_dir / "checkpoint";
   const std::string hint =
       " (--restart takes the output directory of an earlier run of this case, which holds "
@@ -104,6 +114,27 @@ FlowRunProgress read_flow_checkpoint(const std::filesystem::path& run_dir, Pimpl
   p.sample_cd = in.vector<Real>();
   p.sample_cl = in.vector<Real>();
   p.sample_delta_p = in.vector<Real>();
+  p.max_continuity = in.value<Real>();
+  p.max_fringe = in.value<Real>();
+  p.max_orphans = in.value<std::int64_t>();
+  p.max_revived = in.value<std::int64_t>();
+  p.min_clearance = in.vector<Real>();
+  p.min_clearance_time = in.vector<Real>();
+  p.body_records = in.vector<BodyRunRecord>();
+  const auto motion = in.vector<char>();
+  p.motion_state.assign(motion.begin(), motion.end());
+  p.moving_ghosts_until = in.value<Real>();
+  if (p.moving_ghosts_until != moving_ghosts_until) {
+    auto until = [](Real t) {
+      return t < 0 ? std::string("none") : "t = " + std::to_string(t) + " s";
+    };
+    throw InputError(
+        file.string() + ": its moving grids' ghost cells were found for their motion up to " +
+        until(p.moving_ghosts_until) + ", this run's up to " + until(moving_ghosts_until) +
+        ". On several ranks a moving overset run gives each rank from the start every cell its "
+        "motions can bring within reach until the end (time.steps), so its restart needs the "
+        "time.steps it was started with");
+  }
   try {
     solver.read_checkpoint(in);
   } catch (const InputError& e) {

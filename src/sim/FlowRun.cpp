@@ -73,6 +73,57 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
     series.write(dir / (name + "_flow.pvd"));
 }
 
+// The motion part of a checkpoint: each free body's integrator (by name),
+// then the moving grids' donor search hints.
+std::string motion_state(const std::vector<std::unique_ptr<RigidBody>>& bodies,
+                         const MovingOverset* mover) {
+  BinaryWriter out;
+  out.tag("motion-state");
+  out.value(static_cast<std::uint64_t>(bodies.size()));
+  for (const auto& body : bodies) {
+    out.tag(body->name());
+    body->write_checkpoint(out);
+  }
+  out.value(static_cast<std::int8_t>(mover != nullptr));
+  if (mover)
+    mover->write_checkpoint(out);
+  return out.bytes();
+}
+
+// Restores what motion_state() wrote into the bodies and grids of this run,
+// whose trajectories go on from the checkpoint's time. `source` names the
+// checkpoint in errors.
+void restore_motion_state(const std::string& bytes, const std::string& source, Real time,
+                          const std::vector<std::unique_ptr<RigidBody>>& bodies,
+                          const std::vector<std::shared_ptr<BodyTrajectory>>& trajectories,
+                          MovingOverset* mover) {
+  BinaryReader in(bytes, source);
+  in.expect_tag("motion-state");
+  const auto n = in.value<std::uint64_t>();
+  if (n != bodies.size()) {
+    throw InputError(source + ": written by a run with " + std::to_string(n) +
+                     " free bodies; this case has " + std::to_string(bodies.size()));
+  }
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    in.expect_tag(bodies[b]->name());
+    try {
+      bodies[b]->read_checkpoint(in);
+    } catch (const InputError& e) {
+      throw InputError(source + ": " + e.what());
+    }
+    trajectories[b]->resume(time, bodies[b]->state());
+  }
+  const bool moved = in.value<std::int8_t>() != 0;
+  if (moved != (mover != nullptr)) {
+    throw InputError(source + ": written by a run whose overset grids " +
+                     (moved ? "moved" : "stayed") + "; in this case they " +
+                     (mover ? "move" : "stay") + " (another case?)");
+  }
+  if (mover)
+    mover->read_checkpoint(in);
+  in.expect_end();
+}
+
 }  // namespace
 
 Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const FlowRunOptions& options,
@@ -162,17 +213,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     }
     if (g.motion && flow.pimple.steady)
       throw InputError("grid '" + g.name + "': motion: a moving grid needs time.mode transient");
-    if (g.motion && options.restart_from) {
-      throw InputError("--restart: grid '" + g.name +
-                       "' moves, and checkpoints do not hold moving grids yet");
-    }
   }
   const std::optional<GridMotion> motion = options.assembly ? std::nullopt : grids.front().motion;
   const std::optional<GridMotion>& frame = flow.frame;
   if (frame && flow.pimple.steady)
     throw InputError("flow.frame: a translating frame needs time.mode transient");
-  if (frame && options.restart_from)
-    throw InputError("--restart: checkpoints do not hold a translating frame yet");
   // An overset case is solved on the grids joined into one mesh, coupled by
   // the receptor rows.
   std::optional<CompositeGrid> composite;
@@ -203,6 +248,9 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     }
   }
   std::vector<std::vector<Index>> moving_ghosts;
+  // A checkpoint fits only a run whose ghosts were found for the same end
+  // of the prescribed motions (free bodies' ghosts do not depend on it).
+  Real moving_ghosts_until = -1;
   if (options.assembly) {
     composite = combine_grids(grids);
     // Moving grids are assembled again every step, from their whole meshes.
@@ -212,6 +260,10 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       moving_ghosts = overlap_ghosts(*composite, composite_cell_ranks(*composite, comm.size()),
                                      comm.size(), grid_motion, flow.dt * flow.steps, flow.dt,
                                      options.assembly_options.interpolation_degree + 1);
+      for (const GridMotion* m : grid_motion) {
+        if (m && m->type != "free")
+          moving_ghosts_until = flow.dt * flow.steps;
+      }
     }
   }
   ComponentGrid& grid = composite ? composite->grid : grids.front();
@@ -289,14 +341,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     load << to_body * force, to_body * moment;
     return load;
   };
-  struct BodyRecord {
-    int correctors = 0;          // over the run
-    int unconverged_steps = 0;   // max_correctors reached without converging
-    int diverging_steps = 0;     // ... with the corrections growing
-    Real last_increment = 0;     // velocity increment of the last corrector [m/s]
-    Real max_sinking_speed = 0;  // largest inertial velocity along gravity (+z) [m/s]
-  };
-  std::vector<BodyRecord> body_records(bodies.size());
+  std::vector<BodyRunRecord> body_records(bodies.size());
   // Where the local mesh's points are at a time, for the VTK files.
   auto points_at = [&](Real t) {
     return mover ? mover->points_at(t) : transform_points(local.topology.points, grid.transform);
@@ -371,8 +416,12 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   std::ostringstream history;
   std::vector<Real> history_t, history_cd, history_cl, history_dp;
   int first_step = 1;
+  Index max_orphans = 0;
+  std::int64_t max_revived = 0;
+  Real max_continuity = 0, max_fringe = 0, assembly_seconds = 0;
   if (options.restart_from) {
-    const FlowRunProgress p = read_flow_checkpoint(*options.restart_from, solver, comm);
+    const FlowRunProgress p =
+        read_flow_checkpoint(*options.restart_from, solver, comm, moving_ghosts_until);
     if (p.step >= flow.steps) {
       throw InputError("the checkpoint in " + options.restart_from->string() + " is at step " +
                        std::to_string(p.step) + " and the case ends at step " +
@@ -387,6 +436,28 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     history_cd = p.sample_cd;
     history_cl = p.sample_cl;
     history_dp = p.sample_delta_p;
+    max_continuity = p.max_continuity;
+    max_fringe = p.max_fringe;
+    max_orphans = static_cast<Index>(p.max_orphans);
+    max_revived = p.max_revived;
+    const std::string source = (*options.restart_from / "checkpoint").string();
+    if (p.min_clearance.size() != min_clearance.size() ||
+        p.body_records.size() != body_records.size()) {
+      throw InputError(source + ": written by a run with " + std::to_string(p.body_records.size()) +
+                       " free bodies and " + std::to_string(p.min_clearance.size()) +
+                       " body pairs to keep apart; this case has " +
+                       std::to_string(body_records.size()) + " and " +
+                       std::to_string(min_clearance.size()));
+    }
+    min_clearance = p.min_clearance;
+    min_clearance_time = p.min_clearance_time;
+    body_records = p.body_records;
+    restore_motion_state(p.motion_state, source, time, bodies, trajectories,
+                         mover ? &*mover : nullptr);
+    if (mover)
+      flow_solver.match_overset_pattern();
+    else if (motion)
+      grid.transform = motion->displacement(time) * placement;
     log.info("restart from " + options.restart_from->string() + ": step " + std::to_string(p.step) +
              ", t " + fixed(time));
   }
@@ -401,6 +472,15 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     p.sample_cd = history_cd;
     p.sample_cl = history_cl;
     p.sample_delta_p = history_dp;
+    p.max_continuity = max_continuity;
+    p.max_fringe = max_fringe;
+    p.max_orphans = max_orphans;
+    p.max_revived = max_revived;
+    p.min_clearance = min_clearance;
+    p.min_clearance_time = min_clearance_time;
+    p.body_records = body_records;
+    p.motion_state = motion_state(bodies, mover ? &*mover : nullptr);
+    p.moving_ghosts_until = moving_ghosts_until;
     return p;
   };
   auto checkpoint = [&](int completed) {
@@ -411,6 +491,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   };
   OuterIterationReport last;
   bool converged = false;
+  bool stopped = false;  // by --stop-after, before the case's last step
   // A cylinder case records its force coefficients every step.
   const bool cylinder = flow.verification && flow.verification->type == "cylinder";
   CylinderReference cylinder_ref;
@@ -426,9 +507,6 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   }
   FlowState last_good = solver.state();
   double last_good_time = 0;
-  Index max_orphans = 0;
-  std::int64_t max_revived = 0;
-  Real max_continuity = 0, max_fringe = 0, assembly_seconds = 0;
   // What a moving step costs besides the flow: moving the grids (swept
   // volumes, geometry, new matrices) and the bodies (loads, correctors).
   double motion_seconds = 0, body_seconds = 0;
@@ -533,7 +611,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         last.velocity_iterations = velocity_iterations;
         last.pressure_iterations = pressure_iterations;
         for (std::size_t b = 0; b < bodies.size(); ++b) {
-          BodyRecord& r = body_records[b];
+          BodyRunRecord& r = body_records[b];
           r.correctors += reports[b].iteration;
           if (!reports[b].converged) {
             ++r.unconverged_steps;
@@ -665,6 +743,14 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       if (options.checkpoint_interval > 0 && step % options.checkpoint_interval == 0 &&
           step < flow.steps)
         checkpoint(step);
+      if (options.stop_after > 0 && step - first_step + 1 >= options.stop_after &&
+          step < flow.steps) {
+        stopped = true;
+        log.info("stopping after step " + std::to_string(step) + " (--stop-after " +
+                 std::to_string(options.stop_after) + "); --restart " + out.root().string() +
+                 " continues");
+        break;
+      }
       if (flow.pimple.steady && worst < flow.steady_tolerance) {
         converged = true;
         log.info("converged: every residual below " + fixed(flow.steady_tolerance, 3) + " after " +
@@ -706,6 +792,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   j["steps"] = std::min(step, flow.steps);
   j["time"] = time;
   j["converged"] = converged;
+  if (stopped)
+    j["stopped_after_step"] = step;
   j["final_residual_u"] = last.velocity_residual[0];
   j["final_residual_v"] = last.velocity_residual[1];
   j["final_residual_p"] = last.pressure_residual;
@@ -777,7 +865,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   }
   if (!bodies.empty()) {
     Json list = Json::array();
-    const int steps_run = std::max(1, std::min(step, flow.steps) - first_step + 1);
+    // The records span the whole run, restarts included.
+    const int steps_taken = std::max(1, std::min(step, flow.steps));
     for (std::size_t b = 0; b < bodies.size(); ++b) {
       const BodyState& st = bodies[b]->state();
       const EulerAngles e = st.euler();
@@ -796,7 +885,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       o["pitch_deg"] = e.pitch * deg;
       o["roll_deg"] = e.roll * deg;
       o["corrector"] = flow.bodies[b].integrator.corrector;
-      o["correctors_per_step"] = static_cast<double>(body_records[b].correctors) / steps_run;
+      o["correctors_per_step"] = static_cast<double>(body_records[b].correctors) / steps_taken;
       o["unconverged_steps"] = body_records[b].unconverged_steps;
       o["diverging_steps"] = body_records[b].diverging_steps;
       o["max_sinking_speed"] = body_records[b].max_sinking_speed;

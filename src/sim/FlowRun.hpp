@@ -26,6 +26,9 @@ struct FlowRunOptions {
   int checkpoint_interval = 0;  ///< checkpoint every N steps (0: at the end only)
   /// Output directory of an earlier run of the case to continue from.
   std::optional<std::filesystem::path> restart_from;
+  /// Stop (with a checkpoint) after this many steps of this invocation, as a
+  /// batch job's time limit would; 0: run to time.steps.
+  int stop_after = 0;
   /// Overset connectivity of the grids (several grids or overset patches);
   /// the grids are then solved as one composite mesh.
   const CaseAssembly* assembly = nullptr;

@@ -142,4 +142,10 @@ std::int64_t GridFlow::reconnect(OversetRows rows, const OversetRows& uncovered)
   return m_comm.sum(std::int64_t{m_solver->reconnect(std::move(rows), uncovered)});
 }
 
+void GridFlow::match_overset_pattern() {
+  const OversetRows& rows = m_solver->overset();
+  m_momentum_matrix = PetscMatrix(m_comm, m_dofs, m_local, overset_pattern(rows));
+  m_pressure_matrix = PetscMatrix(m_comm, m_dofs, m_local, overset_pattern(rows));
+}
+
 }  // namespace oversea

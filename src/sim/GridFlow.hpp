@@ -51,6 +51,9 @@ class GridFlow {
   /// rows' pattern, and PimpleSolver::reconnect (which see). Returns the
   /// cells revived on all ranks. Collective.
   std::int64_t reconnect(OversetRows rows, const OversetRows& uncovered);
+  /// New matrices with the pattern of the solver's overset rows as they are
+  /// (after read_checkpoint restored the rows of moved grids). Collective.
+  void match_overset_pattern();
   /// Makes the next solve of each system build its preconditioner afresh.
   void rebuild_preconditioners() {
     m_momentum_solver.rebuild_preconditioner();

@@ -9,6 +9,7 @@
 
 #include "assembly/Assemble.hpp"
 #include "assembly/InterpolationWeights.hpp"
+#include "core/Error.hpp"
 #include "flow/PimpleSolver.hpp"
 #include "mesh/SweptVolume.hpp"
 
@@ -282,6 +283,25 @@ OversetUpdate MovingOverset::reassemble(Real time, const FvGeometry& geometry,
   m_connectivity = std::move(next);
   u.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return u;
+}
+
+void MovingOverset::write_checkpoint(BinaryWriter& out) const {
+  out.tag("moving-overset-v1");
+  out.value(static_cast<std::uint64_t>(m_connectivity.search_hints.size()));
+  for (const std::vector<CellRef>& hints : m_connectivity.search_hints)
+    out.vector(hints);
+}
+
+void MovingOverset::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("moving-overset-v1");
+  const auto n = in.value<std::uint64_t>();
+  if (n != m_connectivity.search_hints.size()) {
+    throw InputError("the checkpoint's donor search hints are for " + std::to_string(n) +
+                     " grids; this case has " + std::to_string(m_connectivity.search_hints.size()));
+  }
+  for (std::size_t g = 0; g < n; ++g)
+    in.vector_into(m_connectivity.search_hints[g],
+                   "donor search hints of grid '" + m_descriptors[g].name + "'");
 }
 
 }  // namespace oversea

@@ -19,6 +19,7 @@
 #include "assembly/AssemblyOptions.hpp"
 #include "assembly/OversetConnectivity.hpp"
 #include "assembly/OversetGrid.hpp"
+#include "core/BinaryStream.hpp"
 #include "fv/FvGeometry.hpp"
 #include "fv/OversetRows.hpp"
 #include "mesh/Partition.hpp"
@@ -86,6 +87,14 @@ class MovingOverset {
   std::vector<Vec3> points_at(Real time) const;
   /// The same for given displacements.
   std::vector<Vec3> points_at(const std::vector<RigidTransform>& displacement) const;
+
+  /// Writes what the next re-assembly reads of the last one (its donor
+  /// search hints), for a checkpoint: with them a restart assembles exactly
+  /// as the run that went on.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote; InputError if it was written
+  /// for other grids.
+  void read_checkpoint(BinaryReader& in);
 
  private:
   std::vector<OversetGrid> m_descriptors;

@@ -1,14 +1,18 @@
 """Checkpoint and restart: a run stopped at a checkpoint and restarted with
 `--restart` continues bit for bit (history.csv identical to the run that went
-straight through writing the same checkpoints), on 1 and on 2 ranks; and a
-restart that cannot work says why."""
+straight through writing the same checkpoints), on 1 and on 2 ranks, for
+fixed grids, for grids moving over a background with a prescribed motion, for
+a free body re-assembled at every corrector, and for a body held, then
+released, in a translating frame; and a restart that cannot work says why."""
 import json
 import pathlib
 import shutil
 import tempfile
 import unittest
 
+from test_bodies import LIGHT_BODY, OVERSET_BODY
 from test_cli import SOURCE, run
+from test_moving import COARSE_OSCILLATING, OSCILLATING
 
 CASE = SOURCE / "cases/verification/cylinder-re100.yaml"
 COARSE = ["grids.cylinder.generator.n_around=32", "grids.cylinder.generator.growth_ratio=1.2"]
@@ -76,12 +80,124 @@ class RestartTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("another grid, resolution or partition", r.stderr)
 
+    def test_restart_of_a_comparison_study_is_refused(self):
+        r = run("run", LIGHT_BODY, "--out", self.tmp / "l", "--stop-after", "2")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("compares two runs made side by side", r.stderr)
+
+    def test_stop_after_needs_a_whole_number(self):
+        r = run("run", CASE, "--out", self.tmp / "x", "--stop-after", "two")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--stop-after takes a whole number of steps, at least 1; got 'two'", r.stderr)
+
     def test_restart_of_a_finished_run_asks_for_more_steps(self):
         first = self.oversea("first", "time.steps=3")
         self.assertEqual(first.returncode, 0, first.stderr)
         r = self.oversea("second", "time.steps=3", restart="first")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("is at step 3 and the case ends at step 3: raise time.steps", r.stderr)
+
+
+def rows_without_timings(path):
+    """history.csv's rows with the wall-time columns left out (they differ
+    from run to run; everything else must not)."""
+    rows = [line.split(",") for line in path.read_text().splitlines()]
+    keep = [k for k, name in enumerate(rows[0]) if not name.endswith("_s")]
+    return [[row[k] for k in keep] for row in rows]
+
+
+class MovingRestartTest(unittest.TestCase):
+    """A run stopped part way (--stop-after, as a job's time limit would)
+    and continued with --restart gives every history row of the run that
+    went straight through: positions of the grids, re-assembly, bodies'
+    BDF2 levels and all."""
+
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-restart-moving-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def check(self, case, sets, steps, stop, ranks=None, columns=()):
+        # The same case file for all three runs, checkpoints included (a
+        # checkpoint makes the linear solvers' preconditioners start afresh).
+        args = [a for s in sets + [f"output.checkpoint_interval={stop}"] for a in ("--set", s)]
+        straight = self.tmp / "straight"
+        r = run("run", case, "--out", straight, *args, mpi_ranks=ranks)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        first = self.tmp / "first"
+        r = run("run", case, "--out", first, *args, "--stop-after", str(stop), mpi_ranks=ranks)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(json.loads((first / "summary.json").read_text())["flow"]["stopped_after_step"], stop)
+        self.assertEqual(json.loads((first / "checkpoint/checkpoint.json").read_text())["step"], stop)
+        second = self.tmp / "second"
+        r = run("run", case, "--out", second, *args, "--restart", first, mpi_ranks=ranks)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn(f"restart from {first}: step {stop}", r.stdout)
+        a = rows_without_timings(straight / "history.csv")
+        b = rows_without_timings(second / "history.csv")
+        self.assertEqual(len(a), steps + 1)
+        for name in columns:
+            self.assertIn(name, a[0])
+        for k in range(len(a)):
+            self.assertEqual(a[k], b[k], f"history row {k}")
+        sa = json.loads((straight / "summary.json").read_text())["flow"]
+        sb = json.loads((second / "summary.json").read_text())["flow"]
+        for key in ("max_continuity_error", "max_orphans", "max_revived_cells", "min_clearance",
+                    "bodies", "motion"):
+            self.assertEqual(sa.get(key), sb.get(key), key)
+        return sa
+
+    def without_verification(self, case):
+        """The case without its verification study (a comparison of two
+        runs, which a checkpoint does not hold)."""
+        text = case.read_text()
+        copy = self.tmp / case.name
+        copy.write_text(text[:text.index("verification:")])
+        return copy
+
+    def oscillating(self, ranks):
+        flow = self.check(self.without_verification(OSCILLATING),
+                          COARSE_OSCILLATING[1::2] + ["time.steps=30"], 30, 13, ranks,
+                          columns=("revived_cells", "orphans"))
+        self.assertGreater(flow["max_revived_cells"], 0)  # holes were uncovered on the way
+
+    def test_a_grid_moving_over_a_background(self):
+        self.oscillating(None)
+
+    def test_a_grid_moving_over_a_background_on_two_ranks(self):
+        self.oscillating(2)
+
+    def free_body(self, ranks):
+        case = self.tmp / "body.yaml"
+        case.write_text(OVERSET_BODY)
+        flow = self.check(case, [], 20, 9, ranks, columns=("cylinder_z", "cylinder_correctors"))
+        self.assertLess(flow["bodies"][0]["position"][2], -0.05)  # it rose
+
+    def test_a_free_body_over_a_background(self):
+        self.free_body(None)
+
+    def test_a_free_body_over_a_background_on_two_ranks(self):
+        self.free_body(2)
+
+    def test_a_held_body_released_after_the_restart_in_a_translating_frame(self):
+        case = self.without_verification(LIGHT_BODY)
+        sets = ["time.steps=16",
+                "flow.frame={type: harmonic, amplitude: [0.2, 0.0, 0.1], frequency: 0.5}",
+                "bodies.cylinder.motion={type: constant-velocity, velocity: [0, 0, 0]}",
+                "bodies.cylinder.release_time=0.08"]
+        flow = self.check(case, sets, 16, 5, columns=("cylinder_z",))
+        self.assertLess(flow["bodies"][0]["position"][2], 0.0)  # released: it rose
+
+    def test_more_steps_on_two_ranks_with_a_prescribed_motion_are_refused(self):
+        case = self.without_verification(OSCILLATING)
+        args = [a for s in COARSE_OSCILLATING[1::2] + ["time.steps=4"] for a in ("--set", s)]
+        r = run("run", case, "--out", self.tmp / "a", *args, mpi_ranks=2)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("run", case, "--out", self.tmp / "b", *args, "--set", "time.steps=8",
+                "--restart", self.tmp / "a", mpi_ranks=2)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("its restart needs the time.steps it was started with", r.stderr)
 
 
 if __name__ == "__main__":

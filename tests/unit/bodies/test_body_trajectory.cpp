@@ -41,5 +41,22 @@ TEST(BodyTrajectory, TheFutureAndBadOrderAreRefused) {
   EXPECT_THROW(t.set_iterate(0.05, at(2.0)), std::logic_error);
 }
 
+TEST(BodyTrajectory, ResumeKeepsTheStartAndContinuesFromTheGivenLevel) {
+  BodyTrajectory t(0.0, at(1.0));
+  t.set_iterate(0.1, at(2.0));
+  t.accept_iterate();
+  t.set_iterate(0.2, at(3.0));
+  t.resume(0.5, at(7.0));
+  EXPECT_EQ(t.state_at(0.0).position.x(), 1.0);
+  EXPECT_EQ(t.state_at(0.5).position.x(), 7.0);
+  EXPECT_EQ(t.last().position.x(), 7.0);
+  EXPECT_THROW(t.state_at(0.1), std::out_of_range);  // dropped
+  EXPECT_THROW(t.state_at(0.2), std::out_of_range);  // the iterate too
+  EXPECT_THROW(t.accept_iterate(), std::logic_error);
+  t.set_iterate(0.6, at(8.0));
+  EXPECT_EQ(t.state_at(0.6).position.x(), 8.0);
+  EXPECT_THROW(t.resume(0.0, at(1.0)), std::logic_error);
+}
+
 }  // namespace
 }  // namespace oversea

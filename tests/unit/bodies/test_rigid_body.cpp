@@ -98,5 +98,78 @@ TEST(RigidBody, FreeBodyAndMissingInitialState) {
   EXPECT_EQ(free_body.integrator().mass_properties().mass, 1000);
 }
 
+// A free body stopped between steps and restored from its checkpoint into a
+// body built afresh goes on exactly as the one that was never stopped, BDF2
+// history and all; so does one stopped while still held.
+void check_checkpoint_continues_bit_for_bit(int stop_after) {
+  BodyState start;
+  start.position = Vec3(0, 0, 50);
+  start.velocity(0) = 3;
+  const auto motion = std::make_shared<ConstantVelocityMotion>(0.0, start);
+  const Real dt = 0.125;
+  auto make = [&] {
+    return RigidBody("sub", constant_mass(heavy_body()), DofMask(), test::tight_options("newton"),
+                     MotionSchedule::hold_then_release(motion, 0.5));
+  };
+  // A load that depends on the state, so the correctors have work to do.
+  const LoadFunction drag = [](Real, const BodyState& s) {
+    Vec6 f = Vec6::Zero();
+    f(2) = -400 * s.velocity(2);
+    return f;
+  };
+  RigidBody straight = make();
+  straight.initialise(0.0);
+  for (int i = 0; i < stop_after; ++i)
+    straight.advance(dt, drag);
+  BinaryWriter out;
+  straight.write_checkpoint(out);
+  RigidBody restored = make();
+  restored.initialise(0.0);
+  BinaryReader in(out.bytes(), "test");
+  restored.read_checkpoint(in);
+  in.expect_end();
+  EXPECT_EQ(restored.mode(), straight.mode());
+  EXPECT_EQ(restored.time(), straight.time());
+  for (int i = 0; i < 12; ++i) {
+    straight.advance(dt, drag);
+    restored.advance(dt, drag);
+    EXPECT_EQ(restored.state().position, straight.state().position) << "step " << i;
+    EXPECT_EQ(restored.state().velocity, straight.state().velocity) << "step " << i;
+    EXPECT_EQ(restored.state().attitude.coeffs(), straight.state().attitude.coeffs());
+  }
+  EXPECT_EQ(straight.mode(), MotionMode::free);
+  EXPECT_GT(straight.state().velocity(2), 0.05);  // it did sink: the test saw free steps
+}
+
+TEST(RigidBody, CheckpointWhileFreeContinuesBitForBit) {
+  check_checkpoint_continues_bit_for_bit(7);
+}
+
+TEST(RigidBody, CheckpointWhileHeldContinuesBitForBit) {
+  check_checkpoint_continues_bit_for_bit(2);
+}
+
+TEST(RigidBody, CheckpointIsRefusedMidStepAndNamesTheBodyWhenMalformed) {
+  RigidBody body("sub", constant_mass(heavy_body()), DofMask(), test::tight_options("newton"));
+  BodyState start;
+  start.position = Vec3(0, 0, 50);
+  body.initialise(0.0, start);
+  body.predict(0.1);
+  BinaryWriter out;
+  EXPECT_THROW(body.write_checkpoint(out), std::logic_error);
+  body.correct(Vec6::Zero());
+  body.accept_step();
+  body.write_checkpoint(out);
+  std::string bytes = out.bytes();
+  bytes.resize(bytes.size() / 2);
+  BinaryReader in(bytes, "cp.bin");
+  try {
+    body.read_checkpoint(in);
+    FAIL() << "a truncated record was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cp.bin"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace oversea
