@@ -295,9 +295,42 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
 
   const std::string z_lo = options.two_d ? "back" : "z_min";
   const std::string z_hi = options.two_d ? "front" : "z_max";
-  for (const std::string& p : {std::string("x_min"), std::string("x_max"), std::string("y_min"),
-                               std::string("y_max"), z_lo, z_hi}) {
-    builder.declare_patch(p);
+  const std::vector<std::string> sides = {"x_min", "x_max", "y_min", "y_max", z_lo, z_hi};
+  // Split sides: the split, the face's centre and which half it is in.
+  std::vector<const BoxPatchSplit*> split_of(sides.size(), nullptr);
+  for (const BoxPatchSplit& split : options.splits) {
+    const auto it = std::find(sides.begin(), sides.end(), split.patch);
+    const std::string where = grid_name + ": split of patch '" + split.patch + "'";
+    require_input(it != sides.end(), where + ": no such side (x_min, x_max, y_min, y_max, " + z_lo +
+                                         ", " + z_hi + ")");
+    const auto side = static_cast<std::size_t>(it - sides.begin());
+    require_input(!split_of[side], where + ": the side is split twice");
+    require_input(split.axis >= 0 && split.axis < 3 && split.axis != static_cast<int>(side / 2),
+                  where + ": axis must run along the side, not across it");
+    require_input(!split.below.empty() && !split.above.empty() && split.below != split.above,
+                  where + ": give two different names, below and above");
+    split_of[side] = &split;
+  }
+  std::vector<std::array<Index, 2>> split_counts(sides.size(), {0, 0});
+  auto side_patch = [&](std::size_t side, const std::array<Index, 4>& f) -> std::string {
+    const BoxPatchSplit* split = split_of[side];
+    if (!split)
+      return sides[side];
+    Vec3 centre = Vec3::Zero();
+    for (const Index v : f)
+      centre +=
+          place(xs[v % (nx + 1)], ys[(v / (nx + 1)) % (ny + 1)], zs[v / ((nx + 1) * (ny + 1))]);
+    const bool below = centre[split->axis] / 4 < split->at;
+    ++split_counts[side][below ? 0 : 1];
+    return below ? split->below : split->above;
+  };
+  for (std::size_t side = 0; side < sides.size(); ++side) {
+    if (split_of[side]) {
+      builder.declare_patch(split_of[side]->below);
+      builder.declare_patch(split_of[side]->above);
+    } else {
+      builder.declare_patch(sides[side]);
+    }
   }
   for (Index k = 0; k < nz; ++k) {
     for (Index j = 0; j < ny; ++j) {
@@ -305,7 +338,7 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
         const Index i = side == 0 ? 0 : nx;
         const std::array<Index, 4> f = {node(i, j, k), node(i, j + 1, k), node(i, j + 1, k + 1),
                                         node(i, j, k + 1)};
-        builder.add_boundary_face(f, side == 0 ? "x_min" : "x_max");
+        builder.add_boundary_face(f, side_patch(static_cast<std::size_t>(side), f));
       }
     }
   }
@@ -315,7 +348,7 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
         const Index j = side == 0 ? 0 : ny;
         const std::array<Index, 4> f = {node(i, j, k), node(i + 1, j, k), node(i + 1, j, k + 1),
                                         node(i, j, k + 1)};
-        builder.add_boundary_face(f, side == 0 ? "y_min" : "y_max");
+        builder.add_boundary_face(f, side_patch(static_cast<std::size_t>(2 + side), f));
       }
     }
   }
@@ -325,8 +358,17 @@ GeneratedGrid make_cartesian_box(const CartesianBoxOptions& options, const std::
         const Index k = side == 0 ? 0 : nz;
         const std::array<Index, 4> f = {node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
                                         node(i, j + 1, k)};
-        builder.add_boundary_face(f, side == 0 ? z_lo : z_hi);
+        builder.add_boundary_face(f, side_patch(static_cast<std::size_t>(4 + side), f));
       }
+    }
+  }
+  for (std::size_t side = 0; side < sides.size(); ++side) {
+    if (split_of[side] && (split_counts[side][0] == 0 || split_counts[side][1] == 0)) {
+      throw InputError(
+          grid_name + ": split of patch '" + sides[side] + "' at " +
+          std::to_string(split_of[side]->at) + " m leaves patch '" +
+          (split_counts[side][0] == 0 ? split_of[side]->below : split_of[side]->above) +
+          "' without faces; put `at` inside the side");
     }
   }
   grid.topology = builder.build(grid_name);

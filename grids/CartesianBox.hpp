@@ -26,6 +26,7 @@
 //                stretching: {x: {kind: core, from: -2.5, to: 10.0, core_cells: 156}}
 
 #include <string>
+#include <vector>
 
 #include "core/Types.hpp"
 #include "grids/GeneratedGrid.hpp"
@@ -63,6 +64,17 @@ struct AxisStretching {
 /// cell counts more often than an intent [-].
 inline constexpr Real k_max_core_growth_ratio = 1.3;
 
+/// One of the box's side patches split in two at a coordinate: faces whose
+/// centre lies below `at` along `axis` (0 x, 1 y, 2 z) go to patch `below`,
+/// the others to `above` (a flat plate that starts part way along a
+/// symmetry plane). Case key `split: [{patch, axis, at, below, above}]`.
+struct BoxPatchSplit {
+  std::string patch;  ///< x_min, x_max, y_min, y_max, z_min or z_max
+  int axis = 0;       ///< along the face, not its normal
+  Real at = 0;        ///< [m]
+  std::string below, above;
+};
+
 /// Options of make_cartesian_box. Extents in metres, in the grid's frame.
 struct CartesianBoxOptions {
   Real x_min = 0.0, x_max = 1.0;
@@ -82,6 +94,8 @@ struct CartesianBoxOptions {
   /// one curvilinear grid. 0 leaves the box Cartesian; |a| < 1/(2π) keeps
   /// every cell valid [-].
   Real distortion = 0.0;
+  /// Side patches split in two (each side at most once).
+  std::vector<BoxPatchSplit> splits;
 };
 
 /// Builds the box: nx·ny·nz hexahedra, patches x_min, x_max, y_min, y_max,

@@ -63,6 +63,17 @@ GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name) {
       o.z_spacing = read_stretching(*z);
     st->finish();
   }
+  for (const CaseSection& split : s.optional_sections("split")) {
+    BoxPatchSplit b;
+    b.patch = split.required<std::string>("patch");
+    const std::string axis = split.choice("axis", {"x", "y", "z"});
+    b.axis = axis == "x" ? 0 : axis == "y" ? 1 : 2;
+    b.at = split.required<double>("at");
+    b.below = split.required<std::string>("below");
+    b.above = split.required<std::string>("above");
+    split.finish();
+    o.splits.push_back(b);
+  }
   s.finish();
   return make_cartesian_box(o, name);
 }

@@ -25,6 +25,7 @@ oversea_unit_tests(bodies)
 oversea_unit_tests(linalg)
 oversea_unit_tests(fv)
 oversea_unit_tests(flow)
+oversea_unit_tests(turbulence)
 oversea_unit_tests(sim ${VTK_LIBRARIES})
 
 # The command-line tests need the binary.

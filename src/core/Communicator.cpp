@@ -17,6 +17,18 @@ int Communicator::size() const {
   return s;
 }
 
+std::vector<double> Communicator::gather_all(const std::vector<double>& values) const {
+  const int n = static_cast<int>(values.size());
+  std::vector<int> counts(static_cast<std::size_t>(size())), offsets(counts.size() + 1, 0);
+  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, m_comm);
+  for (std::size_t r = 0; r < counts.size(); ++r)
+    offsets[r + 1] = offsets[r] + counts[r];
+  std::vector<double> all(static_cast<std::size_t>(offsets.back()));
+  MPI_Allgatherv(values.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, m_comm);
+  return all;
+}
+
 double Communicator::sum(double value) const {
   double out = 0;
   MPI_Allreduce(&value, &out, 1, MPI_DOUBLE, MPI_SUM, m_comm);

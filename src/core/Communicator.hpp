@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace oversea {
 
@@ -27,6 +28,8 @@ class Communicator {
   double max(double value) const;
   /// Minimum over ranks.
   double min(double value) const;
+  /// Every rank's `values`, concatenated in rank order, on every rank.
+  std::vector<double> gather_all(const std::vector<double>& values) const;
   /// `text` as held by rank `root`, on every rank.
   std::string broadcast(const std::string& text, int root) const;
   /// Waits for every rank.

@@ -488,7 +488,9 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
   update_boundaries();
   std::vector<Vec3> grad_p = pressure_gradient();
 
-  const std::vector<Real> nu(g.n_faces, m_fluid.kinematic_viscosity);
+  std::vector<Real> nu(g.n_faces, m_fluid.kinematic_viscosity);
+  for (std::size_t f = 0; f < m_face_eddy_viscosity.size(); ++f)
+    nu[f] += m_face_eddy_viscosity[f];
   // Momentum is carried through the faces relative to their motion.
   std::vector<Real> moving_flux;
   if (!m_state.mesh_flux.empty()) {
@@ -715,6 +717,12 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     correct_velocity(h_by_a, r_a, grad_p);
   }
   update_boundaries();
+  if (m_turbulence) {
+    std::vector<Real> relative = m_state.flux;
+    for (std::size_t f = 0; f < m_state.mesh_flux.size(); ++f)
+      relative[f] -= m_state.mesh_flux[f];
+    report.turbulence_residual = m_turbulence(relative, dt, scheme, transient, last_outer);
+  }
 
   Real imbalance = 0, total = 0;
   std::vector<Real> net(n, 0.0);
@@ -876,6 +884,14 @@ void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Re
     m_swept[f] += swept_volume[f];
   if (m_step_pending)
     update_mesh_flux();
+}
+
+void PimpleSolver::set_eddy_viscosity(const std::vector<Real>& face_nu_t) {
+  if (!face_nu_t.empty() && face_nu_t.size() != static_cast<std::size_t>(m_geometry.n_faces)) {
+    throw std::logic_error("PimpleSolver::set_eddy_viscosity: " + std::to_string(face_nu_t.size()) +
+                           " values for " + std::to_string(m_geometry.n_faces) + " faces");
+  }
+  m_face_eddy_viscosity = face_nu_t;
 }
 
 void PimpleSolver::patch_force(Index p, Vec3& pressure_force, Vec3& viscous_force) const {

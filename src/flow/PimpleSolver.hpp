@@ -10,6 +10,7 @@
 // interpolated old velocity, as OpenFOAM's ddtCorr) and, for under-relaxed
 // SIMPLE, Majumdar's (1988) relaxation term.
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -45,7 +46,18 @@ struct OuterIterationReport {
   /// Overset: the largest net flux through one grid's fringe over the flux
   /// through it (fv/FringeBalance.hpp); 0 for a single grid.
   Real fringe_imbalance = 0;
+  /// Normalised residuals of the turbulence equations (k, ω), when a model
+  /// is attached (set_turbulence).
+  std::array<Real, 2> turbulence_residual = {0, 0};
 };
+
+/// A turbulence model's solve within an outer iteration, after the pressure
+/// correction: given the face fluxes relative to the faces' motion, the step
+/// and whether it is the iteration's last, it solves its equations, hands the
+/// solver its eddy viscosity (set_eddy_viscosity) and returns its residuals.
+using TurbulenceStep =
+    std::function<std::array<Real, 2>(const std::vector<Real>& relative_flux, Real dt,
+                                      TimeScheme scheme, bool transient, bool last_outer)>;
 
 /// The pressure–velocity solver of one grid.
 class PimpleSolver {
@@ -102,6 +114,12 @@ class PimpleSolver {
   /// now on: far fields then see u∞ − v_frame (FlowState::frame_velocity).
   /// The frame's apparent force is the caller's body force.
   void set_frame_velocity(const Vec3& v) { m_state.frame_velocity = v; }
+
+  /// Eddy viscosity on every face [m²/s], added to ν in the momentum
+  /// diffusion from the next outer iteration on (empty: laminar).
+  void set_eddy_viscosity(const std::vector<Real>& face_nu_t);
+  /// Attaches a turbulence model, called at the end of every outer iteration.
+  void set_turbulence(TurbulenceStep step) { m_turbulence = std::move(step); }
 
   /// A body-force source per unit mass, evaluated at cell centroids [m/s²].
   void set_body_force(std::function<Vec3(const Vec3&)> force) { m_body_force = std::move(force); }
@@ -168,6 +186,8 @@ class PimpleSolver {
   bool m_needs_reference = true;
   Index m_reference_cell = -1;  // owned cell holding global id 0 of this grid, or −1
   std::function<Vec3(const Vec3&)> m_body_force;
+  TurbulenceStep m_turbulence;
+  std::vector<Real> m_face_eddy_viscosity;  // empty: laminar
   OversetRows m_overset;
   std::vector<ZoneMassBalance> m_fringe_balance;
 

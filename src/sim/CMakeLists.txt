@@ -1,6 +1,6 @@
 file(GLOB sim_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 oversea_module(sim SOURCES ${sim_sources}
-  DEPENDS oversea_core oversea_mesh oversea_grids oversea_assembly oversea_bodies oversea_linalg oversea_flow
+  DEPENDS oversea_core oversea_mesh oversea_grids oversea_assembly oversea_bodies oversea_linalg oversea_flow oversea_turbulence
   PRIVATE_DEPENDS ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS oversea_sim MODULES ${VTK_LIBRARIES})
 target_compile_definitions(oversea_sim PRIVATE OVERSEA_VERSION="${PROJECT_VERSION}"

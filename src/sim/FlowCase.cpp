@@ -137,11 +137,42 @@ FlowCase read_flow_case(const CaseSection& root) {
     c.momentum_solver = momentum_defaults();
   }
 
+  if (auto t = root.optional_section("turbulence")) {
+    TurbulenceSpec& spec = c.turbulence;
+    spec.model = t->choice("model", {"laminar", "sst"});
+    if (spec.model == "sst") {
+      // The free stream's k and ω, given directly or (as the reference
+      // study did) from an intensity and a viscosity ratio at |free_stream|.
+      const bool direct = t->has("k") || t->has("omega");
+      if (direct) {
+        spec.k = t->required<double>("k", Range::positive());
+        spec.omega = t->required<double>("omega", Range::positive());
+      } else {
+        const Real intensity = t->required<double>("intensity", Range::positive());
+        const Real ratio = t->required<double>("viscosity_ratio", Range::positive());
+        const Real speed = c.free_stream.norm();
+        if (!(speed > 0)) {
+          throw InputError(t->where("intensity") +
+                           ": turbulence.intensity needs a reference speed, and "
+                           "flow.free_stream is zero; give turbulence.k and turbulence.omega");
+        }
+        spec.k = 1.5 * (intensity * speed) * (intensity * speed);
+        spec.omega = spec.k / (ratio * c.fluid.kinematic_viscosity);
+      }
+      spec.convection = convection_scheme_from_name(
+          t->choice("convection", {"upwind", "linear-upwind", "high-resolution"}, "upwind"),
+          t->where("convection"));
+      spec.relaxation =
+          t->optional<double>("relaxation", c.pimple.steady ? 0.7 : 1.0, Range::between(0.01, 1));
+    }
+    t->finish();
+  }
+
   if (auto v = root.optional_section("verification")) {
     VerificationSpec spec;
-    spec.type = v->choice(
-        "type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere", "taylor-green",
-                 "uniform-flow", "frame-comparison", "light-body", "settling-sphere"});
+    spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
+                                   "taylor-green", "uniform-flow", "frame-comparison", "light-body",
+                                   "settling-sphere", "flat-plate"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -150,6 +181,14 @@ FlowCase read_flow_case(const CaseSection& root) {
                          std::to_string(spec.reynolds));
       }
       spec.data_file = v->required<std::string>("data");
+    } else if (spec.type == "flat-plate") {
+      spec.wall_patch = v->optional<std::string>("wall", "plate");
+      spec.speed = v->required<double>("speed", Range::positive());
+      spec.length = v->optional<double>("length", spec.length, Range::positive());
+      spec.span = v->optional<double>("span", 1.0, Range::positive());
+      spec.station = v->optional<double>("station", spec.station);
+      spec.reference_cf = v->optional<double>("reference_cf", 0.0, Range::non_negative());
+      spec.reference_cd = v->optional<double>("reference_cd", 0.0, Range::non_negative());
     } else if (spec.type == "cylinder") {
       spec.diameter = v->required<double>("diameter", Range::positive());
       spec.speed = v->required<double>("speed", Range::positive());

@@ -18,7 +18,7 @@ namespace oversea {
 struct VerificationSpec {
   /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green,
   /// uniform-flow, frame-comparison (wall, analysis_start), light-body,
-  /// settling-sphere (body, reference_velocity)
+  /// settling-sphere (body, reference_velocity), flat-plate
   std::string type;
   int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
@@ -36,6 +36,11 @@ struct VerificationSpec {
   /// settling-sphere: the free body and its measured terminal velocity [m/s]
   std::string body;
   Real reference_velocity = 0;
+  /// flat-plate: the plate along +x (patch wall_patch, speed, span as
+  /// above), its length, the C_f station and the reference values compared
+  /// with (from the case: NASA TMR's finest-grid SST answers).
+  Real length = 2.0, station = 0.97008;
+  Real reference_cf = 0, reference_cd = 0;
 };
 
 /// A Lamb–Oseen vortex about an axis parallel to z added to the initial
@@ -51,6 +56,15 @@ struct InitialVortex {
 };
 
 /// Everything `oversea run` needs beyond the grids.
+/// `turbulence:`: the model and its free stream.
+struct TurbulenceSpec {
+  std::string model = "laminar";  ///< laminar | sst
+  Real k = 0;                     ///< free-stream k [m²/s²]
+  Real omega = 0;                 ///< free-stream ω [1/s]
+  ConvectionScheme convection = ConvectionScheme::upwind;
+  Real relaxation = 1.0;  ///< implicit under-relaxation of k and ω
+};
+
 struct FlowCase {
   FluidProperties fluid;
   PimpleOptions pimple;
@@ -73,6 +87,8 @@ struct FlowCase {
   std::optional<VerificationSpec> verification;
   /// `bodies:`: free bodies and the grids that move with them.
   std::vector<FreeBodySpec> bodies;
+  /// `turbulence:` (absent: laminar).
+  TurbulenceSpec turbulence;
 };
 
 /// Whether the case asks for a flow solution (has a `flow` section).

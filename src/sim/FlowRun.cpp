@@ -17,6 +17,7 @@
 #include "sim/BodyContact.hpp"
 #include "sim/BodyDrag.hpp"
 #include "sim/CylinderMetrics.hpp"
+#include "sim/FlatPlateMetrics.hpp"
 #include "sim/FlowCheckpoint.hpp"
 #include "sim/GhiaComparison.hpp"
 #include "sim/GridFlow.hpp"
@@ -37,8 +38,8 @@ std::string fixed(double v, int precision = 6) {
 // Writes the flow fields of the owned cells of one grid.
 void write_fields(const std::filesystem::path& dir, const std::string& name,
                   const std::vector<Vec3>& points, const LocalMesh& local, const FlowState& state,
-                  const OversetRows& overset, const Communicator& comm, PvdCollection& series,
-                  double time, int index) {
+                  const OversetRows& overset, const SstModel* turbulence, const Communicator& comm,
+                  PvdCollection& series, double time, int index) {
   const MeshTopology& t = local.topology;
   std::vector<Vec3> u(t.n_owned_cells);
   std::vector<double> p(t.n_owned_cells);
@@ -51,6 +52,15 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
   fields.add_scalar("kinematic_pressure", p);
   if (!overset.role.empty()) {
     fields.add_integer("iblank", iblank_of(overset, t.n_owned_cells));
+  }
+  if (turbulence) {
+    auto owned = [&](const std::vector<Real>& v) {
+      return std::vector<double>(v.begin(), v.begin() + t.n_owned_cells);
+    };
+    fields.add_scalar("k", owned(turbulence->k().cells));
+    fields.add_scalar("omega", owned(turbulence->omega().cells));
+    fields.add_scalar("nu_t", owned(turbulence->cell_eddy_viscosity()));
+    fields.add_scalar("wall_distance", owned(turbulence->wall_distance()));
   }
   const std::string stem = name + "_" + std::to_string(index);
   std::string file;
@@ -213,6 +223,18 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     }
     if (g.motion && flow.pimple.steady)
       throw InputError("grid '" + g.name + "': motion: a moving grid needs time.mode transient");
+  }
+  if (flow.turbulence.model != "laminar") {
+    for (const ComponentGrid& g : grids) {
+      if (g.motion) {
+        throw InputError("grid '" + g.name + "' moves, and turbulence." + flow.turbulence.model +
+                         " keeps the wall distance of t = 0: turbulence on moving grids is not "
+                         "there yet (run it laminar, or keep the grids fixed)");
+      }
+    }
+    if (options.restart_from)
+      throw InputError("--restart: checkpoints do not hold k and omega yet (turbulence.model " +
+                       flow.turbulence.model + ")");
   }
   const std::optional<GridMotion> motion = options.assembly ? std::nullopt : grids.front().motion;
   const std::optional<GridMotion>& frame = flow.frame;
@@ -390,6 +412,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   const bool overset = !solver.overset().role.empty();
   if (overset)
     history_header << ",fringe_imbalance";
+  if (flow_solver.turbulence())
+    history_header << ",residual_k,residual_omega";
   if (mover)
     history_header << ",orphans,receptors,revived_cells,assembly_s";
   const bool check_contact = moving_overset && contact.n_pairs() > 0;
@@ -662,6 +686,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
       if (overset)
         history << ',' << last.fringe_imbalance;
+      if (flow_solver.turbulence())
+        history << ',' << last.turbulence_residual[0] << ',' << last.turbulence_residual[1];
       if (mover) {
         history << ',' << update.orphans << ',' << update.receptors << ',' << revived << ','
                 << comm.max(update.seconds);
@@ -736,7 +762,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
       if (write_vtk && vtk_interval > 0 && step % vtk_interval == 0) {
         write_fields(out.vtk(), grid.name, points_at(time), local, solver.state(), solver.overset(),
-                     comm, series, time, step);
+                     flow_solver.turbulence(), comm, series, time, step);
       }
       if (comm.rank() == 0 && (step % 20 == 0))
         write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
@@ -764,7 +790,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
     PvdCollection contact_series;
     write_fields(out.vtk(), grid.name + "_contact", points_at(time), local, solver.state(),
-                 solver.overset(), comm, contact_series, time, step);
+                 solver.overset(), flow_solver.turbulence(), comm, contact_series, time, step);
     throw ContactError(std::string(e.what()) + "; the fields are in " +
                        (out.vtk() / (grid.name + "_contact_flow.pvd")).string());
   } catch (const NumericalError& e) {
@@ -773,7 +799,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       write_file_atomically(out.root() / "history.csv", history_header.str() + history.str());
     PvdCollection last_series;
     write_fields(out.vtk(), grid.name + "_last_good", points_at(last_good_time), local, last_good,
-                 solver.overset(), comm, last_series, last_good_time, step - 1);
+                 solver.overset(), flow_solver.turbulence(), comm, last_series, last_good_time,
+                 step - 1);
     throw NumericalError(std::string(e.what()) + " at step " + std::to_string(step) + " (t = " +
                          fixed(time) + "); the last good fields (step " + std::to_string(step - 1) +
                          ") are in " + (out.vtk() / (grid.name + "_last_good_flow.pvd")).string());
@@ -785,7 +812,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   checkpoint(std::min(step, flow.steps));
   if (write_vtk)
     write_fields(out.vtk(), grid.name, points_at(time), local, solver.state(), solver.overset(),
-                 comm, series, time, std::min(step, flow.steps));
+                 flow_solver.turbulence(), comm, series, time, std::min(step, flow.steps));
 
   Json j = Json::object();
   j["solver"] = flow.pimple.steady ? "SIMPLE" : "PIMPLE";
@@ -1008,6 +1035,36 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     j["terminal_velocity_error"] = (u - ref) / ref;
     log.info("settling sphere: terminal velocity " + fixed(u, 5) + " m/s, measured " +
              fixed(ref, 5) + " m/s (" + fixed(100 * (u - ref) / ref, 3) + " %)");
+  }
+  if (flow.verification && flow.verification->type == "flat-plate") {
+    const VerificationSpec& v = *flow.verification;
+    const Index plate = local.topology.find_patch(v.wall_patch);
+    if (plate < 0)
+      throw InputError("verification.wall: the grids have no patch '" + v.wall_patch + "'");
+    const Real cf =
+        skin_friction_at(solver, plate, v.station, flow.fluid.kinematic_viscosity, v.speed, comm);
+    const Real cd =
+        plate_drag_coefficient(solver, plate, flow.fluid.density, v.speed, v.length, v.span);
+    j["cf_station"] = v.station;
+    j["cf_at_0p97"] = cf;
+    j["cd_plate"] = cd;
+    std::string compared;
+    if (v.reference_cf > 0) {
+      j["reference_cf"] = v.reference_cf;
+      j["cf_error"] = (cf - v.reference_cf) / v.reference_cf;
+      compared += " (reference " + fixed(v.reference_cf, 6) + ", " +
+                  fixed(100 * (cf - v.reference_cf) / v.reference_cf, 3) + " %)";
+    }
+    if (v.reference_cd > 0) {
+      j["reference_cd"] = v.reference_cd;
+      j["cd_error"] = (cd - v.reference_cd) / v.reference_cd;
+    }
+    log.info("flat plate: Cf at x = " + fixed(v.station, 5) + " is " + fixed(cf, 6) + compared +
+             ", plate Cd " + fixed(cd, 6) +
+             (v.reference_cd > 0
+                  ? " (reference " + fixed(v.reference_cd, 6) + ", " +
+                        fixed(100 * (cd - v.reference_cd) / v.reference_cd, 3) + " %)"
+                  : std::string()));
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =

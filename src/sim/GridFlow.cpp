@@ -5,6 +5,8 @@
 
 #include "linalg/PetscSession.hpp"
 #include "mesh/Partition.hpp"
+#include "mesh/RigidTransform.hpp"
+#include "turbulence/WallDistance.hpp"
 
 namespace oversea {
 namespace {
@@ -129,9 +131,65 @@ GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& f
   }
   if (!overset.role.empty())
     m_solver->set_overset(std::move(overset));
+  if (flow.turbulence.model == "sst")
+    attach_turbulence(grid, flow, momentum_options);
   // The solver keeps the geometry it needs (FvGeometry); the local mesh's copy
   // only served to build the boundary conditions.
   m_local.geometry = MeshGeometry{};
+}
+
+void GridFlow::attach_turbulence(const ComponentGrid& grid, const FlowCase& flow,
+                                 const LinearSolverOptions& options) {
+  std::vector<TurbulenceBoundary> kinds;
+  std::vector<Index> walls;
+  for (std::size_t p = 0; p < grid.patches.size(); ++p) {
+    const std::string& type = grid.patches[p].type;
+    if (type == "wall") {
+      kinds.push_back(TurbulenceBoundary::wall);
+      walls.push_back(static_cast<Index>(p));
+    } else if (type == "inlet") {
+      kinds.push_back(TurbulenceBoundary::inflow);
+    } else if (type == "outlet") {
+      kinds.push_back(TurbulenceBoundary::outflow);
+    } else if (type == "far-field") {
+      kinds.push_back(TurbulenceBoundary::far_field);
+    } else {
+      kinds.push_back(TurbulenceBoundary::zero_gradient);
+    }
+  }
+  SstOptions o;
+  o.nu = flow.fluid.kinematic_viscosity;
+  o.inflow_k = flow.turbulence.k;
+  o.inflow_omega = flow.turbulence.omega;
+  o.convection = flow.turbulence.convection;
+  o.gradient = flow.pimple.gradient;
+  o.relaxation = flow.turbulence.relaxation;
+  const FvGeometry& g = m_solver->geometry();
+  // The geometry is in the grid's placed frame, its points in its own.
+  std::vector<Real> distance =
+      wall_distance(m_local.topology, transform_points(m_local.topology.points, grid.transform), g,
+                    walls, m_comm);
+  // k and ω reuse the momentum matrix and Krylov solver (same pattern).
+  const bool steady = flow.pimple.steady;
+  auto solve = [this, options, steady](const FaceMatrix& m, std::vector<Real>& x, bool final) {
+    petsc_check(KSPSetTolerances(m_momentum_solver.raw(),
+                                 (final || steady) ? options.relative_tolerance
+                                                   : options.intermediate_relative_tolerance,
+                                 options.absolute_tolerance, PETSC_DEFAULT, options.max_iterations),
+                "KSPSetTolerances");
+    return static_cast<int>(
+        m_momentum_solver.solve_into_cells(m_momentum_matrix, m, m_local, x).iterations);
+  };
+  m_turbulence = std::make_unique<SstModel>(m_comm, m_local, g, o, std::move(kinds),
+                                            std::move(distance), solve);
+  m_solver->set_turbulence([this](const std::vector<Real>& relative_flux, Real dt,
+                                  TimeScheme scheme, bool transient, bool last_outer) {
+    const SstReport r = m_turbulence->solve(
+        m_solver->geometry(), m_solver->state().velocity, relative_flux, m_solver->overset(),
+        m_solver->state().time, dt, scheme, transient, last_outer);
+    m_solver->set_eddy_viscosity(m_turbulence->face_eddy_viscosity());
+    return std::array<Real, 2>{r.residual_k, r.residual_omega};
+  });
 }
 
 std::int64_t GridFlow::reconnect(OversetRows rows, const OversetRows& uncovered) {

@@ -14,6 +14,7 @@
 #include "linalg/PetscMatrix.hpp"
 #include "sim/ComponentGrid.hpp"
 #include "sim/FlowCase.hpp"
+#include "turbulence/SstModel.hpp"
 
 namespace oversea {
 
@@ -54,6 +55,9 @@ class GridFlow {
   /// New matrices with the pattern of the solver's overset rows as they are
   /// (after read_checkpoint restored the rows of moved grids). Collective.
   void match_overset_pattern();
+  /// The turbulence model, or null for a laminar case.
+  const SstModel* turbulence() const { return m_turbulence.get(); }
+  SstModel* turbulence() { return m_turbulence.get(); }
   /// Makes the next solve of each system build its preconditioner afresh.
   void rebuild_preconditioners() {
     m_momentum_solver.rebuild_preconditioner();
@@ -67,6 +71,10 @@ class GridFlow {
   PetscMatrix m_momentum_matrix, m_pressure_matrix;
   LinearSolver m_momentum_solver, m_pressure_solver;
   std::unique_ptr<PimpleSolver> m_solver;
+  std::unique_ptr<SstModel> m_turbulence;
+
+  void attach_turbulence(const ComponentGrid& grid, const FlowCase& flow,
+                         const LinearSolverOptions& options);
 };
 
 }  // namespace oversea

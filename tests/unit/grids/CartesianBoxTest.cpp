@@ -144,3 +144,48 @@ TEST(CartesianBox, BadOptionsAreInputErrors) {
 
 }  // namespace
 }  // namespace oversea
+
+namespace oversea {
+namespace {
+
+// A flat plate from x = 0 on the y_min side of a 2-D box that starts at
+// x = −0.5: the side's faces ahead of it form one patch, the rest another.
+TEST(CartesianBox, SplitSidesDivideTheirFacesAtTheCoordinate) {
+  CartesianBoxOptions o;
+  o.x_min = -0.5;
+  o.x_max = 2.0;
+  o.nx = 10;
+  o.ny = 4;
+  o.nz = 1;
+  o.two_d = true;
+  o.splits.push_back({"y_min", 0, 0.0, "symmetry_ahead", "plate"});
+  const GeneratedGrid g = make_cartesian_box(o, "box");
+  const MeshTopology& t = g.topology;
+  const int ahead = t.find_patch("symmetry_ahead"), plate = t.find_patch("plate");
+  ASSERT_GE(ahead, 0);
+  ASSERT_GE(plate, 0);
+  EXPECT_EQ(t.find_patch("y_min"), -1);
+  EXPECT_EQ(t.patches[ahead].n_faces, 2);  // cells of 0.25 m: two ahead of x = 0
+  EXPECT_EQ(t.patches[plate].n_faces, 8);
+  for (const int p : {ahead, plate}) {
+    for (Index f = t.patches[p].first_face; f < t.patches[p].first_face + t.patches[p].n_faces;
+         ++f) {
+      Real x = 0;
+      for (Index k = t.face_vertex_offsets[f]; k < t.face_vertex_offsets[f + 1]; ++k)
+        x += t.points[t.face_vertices[k]].x() / t.face_size(f);
+      EXPECT_EQ(x < 0.0, p == ahead) << "face " << f;
+    }
+  }
+  CartesianBoxOptions bad = o;
+  bad.splits[0].at = 5.0;  // beyond the side: no face above
+  EXPECT_THROW(make_cartesian_box(bad, "box"), InputError);
+  bad = o;
+  bad.splits[0].axis = 1;  // across the side
+  EXPECT_THROW(make_cartesian_box(bad, "box"), InputError);
+  bad = o;
+  bad.splits[0].patch = "bottom";
+  EXPECT_THROW(make_cartesian_box(bad, "box"), InputError);
+}
+
+}  // namespace
+}  // namespace oversea

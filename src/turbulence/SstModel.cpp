@@ -1,0 +1,293 @@
+#include "turbulence/SstModel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/Error.hpp"
+#include "mesh/HaloExchange.hpp"
+#include "turbulence/SstFunctions.hpp"
+
+namespace oversea {
+namespace {
+
+// Floors of k and ω as fractions of the free stream's: both must stay
+// positive (ν_t, F1 and the ω source divide by them).
+constexpr Real k_floor_fraction = 1e-10;
+constexpr Real omega_floor_fraction = 1e-10;
+
+Real face_value(const FvGeometry& g, const std::vector<Real>& v, Index f) {
+  return g.weight[f] * v[g.owner[f]] + (1 - g.weight[f]) * v[g.neighbour[f]];
+}
+
+// Σ|b − Ax| / Σ|A_P x_P| over owned cells of all ranks.
+Real normalised_residual(const Communicator& comm, const FvGeometry& g, const FaceMatrix& m,
+                         const std::vector<Real>& x) {
+  const std::vector<Real> r = residual(g, m, x);
+  Real res = 0, norm = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    res += std::abs(r[c]);
+    norm += std::abs(m.diagonal[c] * x[c]);
+  }
+  return comm.sum(res) / (comm.sum(norm) + 1e-300);
+}
+
+void relax(FaceMatrix& m, const std::vector<Real>& x, Real alpha) {
+  if (alpha >= 1.0)
+    return;
+  for (Index c = 0; c < static_cast<Index>(m.diagonal.size()); ++c) {
+    const Real a = m.diagonal[c] / alpha;
+    m.source[c] += (a - m.diagonal[c]) * x[c];
+    m.diagonal[c] = a;
+  }
+}
+
+}  // namespace
+
+SstModel::SstModel(const Communicator& comm, const LocalMesh& mesh, const FvGeometry& geometry,
+                   SstOptions options, std::vector<TurbulenceBoundary> patches,
+                   std::vector<Real> wall_distance, LinearSolve solve)
+    : m_comm(comm),
+      m_mesh(mesh),
+      m_options(options),
+      m_patches(std::move(patches)),
+      m_wall_distance(std::move(wall_distance)),
+      m_solve(std::move(solve)),
+      m_ls(make_least_squares_weights(geometry)) {
+  require_input(m_options.inflow_k > 0 && std::isfinite(m_options.inflow_k),
+                "turbulence: the free-stream k must be positive [m^2/s^2], got " +
+                    std::to_string(m_options.inflow_k));
+  require_input(m_options.inflow_omega > 0 && std::isfinite(m_options.inflow_omega),
+                "turbulence: the free-stream omega must be positive [1/s], got " +
+                    std::to_string(m_options.inflow_omega));
+  require_input(m_options.nu > 0, "turbulence: the kinematic viscosity must be positive");
+  if (m_patches.size() != geometry.patches.size() ||
+      m_wall_distance.size() != static_cast<std::size_t>(geometry.n_cells))
+    throw std::logic_error("SstModel: patch kinds or wall distances for another mesh");
+  m_k = ScalarField::uniform(geometry, m_options.inflow_k);
+  m_omega = ScalarField::uniform(geometry, m_options.inflow_omega);
+  m_k_old = m_k_old_old = m_k.cells;
+  m_omega_old = m_omega_old_old = m_omega.cells;
+  m_nut.assign(static_cast<std::size_t>(geometry.n_cells),
+               m_options.inflow_k / m_options.inflow_omega);
+  m_f1.assign(static_cast<std::size_t>(geometry.n_cells), 1.0);
+  m_nut_face.assign(static_cast<std::size_t>(geometry.n_faces), 0.0);
+}
+
+void SstModel::exchange(std::vector<Real>& values) const {
+  exchange_halo(m_comm, m_mesh.halo, values, 1);
+}
+
+void SstModel::update_boundary_conditions(const FvGeometry& g, const std::vector<Real>& flux) {
+  const SstCoefficients& c = m_options.coefficients;
+  for (std::size_t p = 0; p < m_patches.size(); ++p) {
+    const Patch& patch = g.patches[p];
+    PatchBc& bk = m_k.bcs[p];
+    PatchBc& bw = m_omega.bcs[p];
+    const auto n = static_cast<std::size_t>(patch.n_faces);
+    switch (m_patches[p]) {
+      case TurbulenceBoundary::wall:
+        bk = {BcKind::fixed_value, std::vector<Real>(n, 0.0), {}};
+        bw = {BcKind::fixed_value, std::vector<Real>(n, 0.0), {}};
+        for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+          // The first cell's height: twice its centre's distance from the face.
+          const Vec3 normal = g.area[f] / g.area_magnitude[f];
+          const Real dy = 2 * std::abs((g.face_centre[f] - g.cell_centre[g.owner[f]]).dot(normal));
+          bw.value[f - patch.first_face] = 60 * m_options.nu / (c.beta1 * dy * dy);
+        }
+        break;
+      case TurbulenceBoundary::inflow:
+        bk = {BcKind::fixed_value, std::vector<Real>(n, m_options.inflow_k), {}};
+        bw = {BcKind::fixed_value, std::vector<Real>(n, m_options.inflow_omega), {}};
+        break;
+      case TurbulenceBoundary::far_field:
+        bk = {BcKind::linear, std::vector<Real>(n), std::vector<Real>(n)};
+        bw = {BcKind::linear, std::vector<Real>(n), std::vector<Real>(n)};
+        for (std::size_t k = 0; k < n; ++k) {
+          const bool in = flux[patch.first_face + static_cast<Index>(k)] < 0;
+          bk.internal[k] = bw.internal[k] = in ? 0.0 : 1.0;
+          bk.value[k] = in ? m_options.inflow_k : 0.0;
+          bw.value[k] = in ? m_options.inflow_omega : 0.0;
+        }
+        break;
+      case TurbulenceBoundary::outflow:
+      case TurbulenceBoundary::zero_gradient:
+        bk = {BcKind::fixed_gradient, std::vector<Real>(n, 0.0), {}};
+        bw = {BcKind::fixed_gradient, std::vector<Real>(n, 0.0), {}};
+        break;
+    }
+  }
+  update_boundary_values(g, m_k);
+  update_boundary_values(g, m_omega);
+}
+
+SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>& velocity,
+                          const std::vector<Real>& flux, const OversetRows& overset, Real time,
+                          Real dt, TimeScheme scheme, bool transient, bool last_outer) {
+  const SstCoefficients& c = m_options.coefficients;
+  const Index n = g.n_owned_cells;
+  if (time != m_time) {
+    m_k_old_old = m_k_old;
+    m_k_old = m_k.cells;
+    m_omega_old_old = m_omega_old;
+    m_omega_old = m_omega.cells;
+    m_time = time;
+  }
+  // Strain rate S = √(2 S_ij S_ij) from the velocity gradient.
+  std::array<std::vector<Vec3>, 3> grad_u;
+  for (int i = 0; i < 3; ++i)
+    grad_u[i] = gradient(g, velocity[i], m_options.gradient, m_ls);
+  std::vector<Real> strain(static_cast<std::size_t>(g.n_cells), 0.0);
+  for (Index cell = 0; cell < n; ++cell) {
+    Real s2 = 0;
+    for (int i = 0; i < 3; ++i) {
+      for (int j = 0; j < 3; ++j) {
+        const Real sij = 0.5 * (grad_u[i][cell][j] + grad_u[j][cell][i]);
+        s2 += 2 * sij * sij;
+      }
+    }
+    strain[cell] = std::sqrt(s2);
+  }
+  exchange(strain);
+
+  update_boundary_conditions(g, flux);
+  std::vector<Vec3> grad_k = gradient(g, m_k, m_options.gradient, m_ls);
+  std::vector<Vec3> grad_w = gradient(g, m_omega, m_options.gradient, m_ls);
+  std::vector<Real> cross(static_cast<std::size_t>(g.n_cells), 0.0);
+  for (Index cell = 0; cell < n; ++cell) {
+    const Real k = m_k.cells[cell], w = m_omega.cells[cell], d = m_wall_distance[cell];
+    const Real kw = grad_k[cell].dot(grad_w[cell]);
+    cross[cell] = 2 * c.sigma_omega2 * kw / w;
+    m_f1[cell] = sst_f1(c, k, w, d, m_options.nu, sst_cross_diffusion(c, w, kw));
+  }
+  exchange(m_f1);
+  auto exchange_vectors = [&](std::vector<Vec3>& v) {
+    exchange_halo(m_comm, m_mesh.halo, std::span<Real>(v.data()->data(), 3 * v.size()), 3);
+  };
+  exchange_vectors(grad_k);
+  exchange_vectors(grad_w);
+
+  // Diffusivities ν + σ ν_t on the faces, σ blended by the faces' F1.
+  auto diffusivity = [&](Real sigma1, Real sigma2) {
+    std::vector<Real> gamma(static_cast<std::size_t>(g.n_faces), m_options.nu);
+    for (Index f = 0; f < g.n_faces; ++f) {
+      const Real f1 = f < g.n_internal_faces ? face_value(g, m_f1, f) : m_f1[g.owner[f]];
+      gamma[f] += sst_blend(f1, sigma1, sigma2) * m_nut_face[f];
+    }
+    return gamma;
+  };
+  SstReport report;
+  const Real k_floor = k_floor_fraction * m_options.inflow_k;
+  const Real w_floor = omega_floor_fraction * m_options.inflow_omega;
+  std::int64_t clipped = 0;
+
+  // k: production explicit, destruction β* ω k implicit.
+  {
+    FaceMatrix m(n, g.n_internal_faces);
+    if (transient)
+      add_time_derivative(g, dt, scheme, m_k_old, m_k_old_old, m);
+    add_convection(g, flux, m_options.convection, m_k, grad_k, m);
+    add_diffusion(g, diffusivity(c.sigma_k1, c.sigma_k2), m_k, grad_k, m);
+    for (Index cell = 0; cell < n; ++cell) {
+      const Real k = m_k.cells[cell], w = m_omega.cells[cell];
+      m.source[cell] += g.volume[cell] * sst_production(c, m_nut[cell], strain[cell], k, w);
+      m.diagonal[cell] += g.volume[cell] * c.beta_star * w;
+    }
+    relax(m, m_k.cells, m_options.relaxation);
+    impose_overset_rows(overset, m_k.cells, n, g.n_internal_faces, g.owner, g.neighbour, m);
+    report.residual_k = normalised_residual(m_comm, g, m, m_k.cells);
+    report.iterations_k = m_solve(m, m_k.cells, last_outer);
+    for (Index cell = 0; cell < n; ++cell) {
+      if (!(m_k.cells[cell] >= k_floor)) {
+        m_k.cells[cell] = k_floor;
+        ++clipped;
+      }
+    }
+    exchange(m_k.cells);
+    update_boundary_values(g, m_k);
+  }
+  // ω: production γ P̃/ν_t and positive cross diffusion explicit; β ω²
+  // linearised about the current ω (2βω* ω − βω*²), negative cross
+  // diffusion implicit, so the diagonal only grows.
+  {
+    FaceMatrix m(n, g.n_internal_faces);
+    if (transient)
+      add_time_derivative(g, dt, scheme, m_omega_old, m_omega_old_old, m);
+    add_convection(g, flux, m_options.convection, m_omega, grad_w, m);
+    add_diffusion(g, diffusivity(c.sigma_omega1, c.sigma_omega2), m_omega, grad_w, m);
+    for (Index cell = 0; cell < n; ++cell) {
+      const Real k = m_k.cells[cell], w = m_omega.cells[cell], f1 = m_f1[cell];
+      const Real gamma = sst_blend(f1, c.gamma1, c.gamma2);
+      const Real beta = sst_blend(f1, c.beta1, c.beta2);
+      const Real nut = m_nut[cell];
+      // P̃/ν_t = min(S², limiter β* k ω / ν_t): finite as ν_t → 0.
+      const Real s = strain[cell];
+      const Real p_over_nut =
+          nut > 0 ? std::min(s * s, c.production_limiter * c.beta_star * k * w / nut) : s * s;
+      const Real cd = (1 - f1) * cross[cell];
+      const Real vol = g.volume[cell];
+      m.source[cell] += vol * (gamma * p_over_nut + beta * w * w + std::max(cd, 0.0));
+      m.diagonal[cell] += vol * (2 * beta * w + std::max(-cd, 0.0) / w);
+    }
+    relax(m, m_omega.cells, m_options.relaxation);
+    impose_overset_rows(overset, m_omega.cells, n, g.n_internal_faces, g.owner, g.neighbour, m);
+    report.residual_omega = normalised_residual(m_comm, g, m, m_omega.cells);
+    report.iterations_omega = m_solve(m, m_omega.cells, last_outer);
+    for (Index cell = 0; cell < n; ++cell) {
+      if (!(m_omega.cells[cell] >= w_floor)) {
+        m_omega.cells[cell] = w_floor;
+        ++clipped;
+      }
+    }
+    exchange(m_omega.cells);
+    update_boundary_values(g, m_omega);
+  }
+  report.clipped = m_comm.sum(clipped);
+  update_eddy_viscosity(g, strain);
+  return report;
+}
+
+void SstModel::update_eddy_viscosity(const FvGeometry& g, const std::vector<Real>& strain) {
+  const SstCoefficients& c = m_options.coefficients;
+  for (Index cell = 0; cell < g.n_owned_cells; ++cell) {
+    const Real k = m_k.cells[cell], w = m_omega.cells[cell];
+    const Real f2 = sst_f2(c, k, w, m_wall_distance[cell], m_options.nu);
+    m_nut[cell] = sst_eddy_viscosity(c, k, w, strain[cell], f2);
+  }
+  exchange(m_nut);
+  for (Index f = 0; f < g.n_internal_faces; ++f)
+    m_nut_face[f] = face_value(g, m_nut, f);
+  for (std::size_t p = 0; p < m_patches.size(); ++p) {
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f)
+      m_nut_face[f] = m_patches[p] == TurbulenceBoundary::wall ? 0.0 : m_nut[g.owner[f]];
+  }
+}
+
+void SstModel::write_checkpoint(BinaryWriter& out) const {
+  out.tag("sst-v1");
+  out.value(m_time);
+  for (const std::vector<Real>* v : {&m_k.cells, &m_k_old, &m_k_old_old, &m_omega.cells,
+                                     &m_omega_old, &m_omega_old_old, &m_nut, &m_f1, &m_nut_face})
+    out.vector(*v);
+}
+
+void SstModel::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("sst-v1");
+  m_time = in.value<Real>();
+  const char* names[] = {"k",
+                         "k (previous step)",
+                         "k (step before)",
+                         "omega",
+                         "omega (previous step)",
+                         "omega (step before)",
+                         "nu_t",
+                         "F1",
+                         "face nu_t"};
+  int k = 0;
+  for (std::vector<Real>* v : {&m_k.cells, &m_k_old, &m_k_old_old, &m_omega.cells, &m_omega_old,
+                               &m_omega_old_old, &m_nut, &m_f1, &m_nut_face})
+    in.vector_into(*v, names[k++]);
+}
+
+}  // namespace oversea
