@@ -1,10 +1,14 @@
 #include "grids/GridGenerators.hpp"
 
+#include <sstream>
+
 #include "core/Error.hpp"
 #include "grids/BodyOfRevolution.hpp"
 #include "grids/CartesianBox.hpp"
 #include "grids/CircleOGrid.hpp"
 #include "grids/SphereOGrid.hpp"
+#include "grids/SubmarineMeridian.hpp"
+#include "grids/SuboffMeridian.hpp"
 
 namespace oversea {
 namespace {
@@ -104,14 +108,66 @@ GeneratedGrid sphere_o_grid(const CaseSection& s, const std::string& name) {
   return make_sphere_o_grid(o, name);
 }
 
-RadiusProfile read_profile(const CaseSection& s) {
-  const std::string type = s.choice("type", {"spheroid", "table"});
+// A meridian read from `profile`, with a note on where it comes from for the
+// grid's log (the table's own description says only how it is sampled).
+struct ProfileReading {
+  RadiusProfile profile;
+  std::string origin;
+};
+
+// Runs a meridian builder, prefixing its errors (relations between options,
+// which the key ranges cannot express) with the section's position.
+template <class Build>
+RadiusProfile build_at(const CaseSection& s, Build&& build) {
+  try {
+    return build();
+  } catch (const InputError& e) {
+    throw InputError(s.where() + ": " + s.path() + ": " + e.what());
+  }
+}
+
+ProfileReading read_profile(const CaseSection& s) {
+  const std::string type = s.choice("type", {"spheroid", "table", "suboff", "submarine"});
   if (type == "spheroid") {
     const Real a = s.required<double>("semi_axis_x", Range::positive());
     const Real b = s.required<double>("semi_axis_r", Range::positive());
     const Real x_centre = s.optional<double>("x_centre", 0.0);
     s.finish();
-    return RadiusProfile::spheroid(a, b, x_centre);
+    return {RadiusProfile::spheroid(a, b, x_centre), ""};
+  }
+  if (type == "suboff") {
+    const Real scale = s.optional<double>("scale", 1.0, Range::positive());
+    const int samples =
+        s.optional<int>("samples_per_segment", k_suboff_samples_per_segment, Range::at_least(4));
+    s.finish();
+    std::ostringstream origin;
+    origin << "hull: DARPA SUBOFF bare hull (Groves, Huang & Chang 1989, DTRC/SHD-1298-01), "
+           << "scale " << scale << " (1 = model, 24 = full scale), length " << suboff_length(scale)
+           << " m";
+    return {build_at(s, [&] { return suboff_meridian(scale, samples); }), origin.str()};
+  }
+  if (type == "submarine") {
+    SubmarineMeridianOptions o;
+    o.length = s.optional<double>("length", o.length, Range::positive());
+    o.length_to_diameter =
+        s.optional<double>("length_to_diameter", o.length_to_diameter, Range::positive());
+    o.nose_fraction = s.optional<double>("nose_fraction", o.nose_fraction, Range::positive());
+    o.tail_fraction = s.optional<double>("tail_fraction", o.tail_fraction, Range::positive());
+    o.nose_exponent =
+        s.optional<double>("nose_exponent", o.nose_exponent, Range::between(1.5, 6.0));
+    o.tail_exponent =
+        s.optional<double>("tail_exponent", o.tail_exponent, Range::between(1.5, 6.0));
+    o.tail_cap_fraction =
+        s.optional<double>("tail_cap_fraction", o.tail_cap_fraction, Range::positive());
+    o.samples_per_segment =
+        s.optional<int>("samples_per_segment", o.samples_per_segment, Range::at_least(4));
+    s.finish();
+    std::ostringstream origin;
+    origin << "hull: parametric submarine, L = " << o.length << " m, L/D = " << o.length_to_diameter
+           << ", nose " << o.nose_fraction << " L (exponent " << o.nose_exponent << "), tail "
+           << o.tail_fraction << " L (exponent " << o.tail_exponent
+           << ", cap from r = " << o.tail_cap_fraction << " R)";
+    return {build_at(s, [&] { return submarine_meridian(o); }), origin.str()};
   }
   std::vector<double> x = s.required<std::vector<double>>("x");
   std::vector<double> r = s.required<std::vector<double>>("r", Range::non_negative());
@@ -120,12 +176,12 @@ RadiusProfile read_profile(const CaseSection& s) {
                      " samples but x has " + std::to_string(x.size()) + "; expected one r per x");
   }
   s.finish();
-  return RadiusProfile::table(std::move(x), std::move(r));
+  return {RadiusProfile::table(std::move(x), std::move(r)), ""};
 }
 
 GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) {
   BodyOfRevolutionOptions o;
-  const RadiusProfile profile = read_profile(s.section("profile"));
+  const ProfileReading profile = read_profile(s.section("profile"));
   o.n_axial = s.required<int>("n_axial", Range::at_least(2));
   o.n_around = s.required<int>("n_around", Range::at_least(3));
   o.outer_distance = s.required<double>("outer_distance", Range::positive());
@@ -136,7 +192,10 @@ GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) 
   o.normal_smoothing =
       s.optional<double>("normal_smoothing", o.normal_smoothing, Range::non_negative());
   s.finish();
-  return make_body_of_revolution(profile, o, name);
+  GeneratedGrid grid = make_body_of_revolution(profile.profile, o, name);
+  if (!profile.origin.empty())
+    grid.notes.insert(grid.notes.begin(), profile.origin);
+  return grid;
 }
 
 }  // namespace
