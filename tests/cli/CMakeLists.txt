@@ -57,3 +57,11 @@ set_tests_properties(moving-grids PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env
 add_test(NAME free-bodies COMMAND ${OVERSEA_PYTHON} -m unittest -v test_bodies
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(free-bodies PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOUT 600)
+
+# k-omega SST (issue 6): the TMR flat plate, coarse in CI, the case's grid `long`.
+add_test(NAME turbulence COMMAND ${OVERSEA_PYTHON} -m unittest -v test_turbulence
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(turbulence PROPERTIES LABELS "verification" ENVIRONMENT "${cli_env}" TIMEOUT 900)
+add_test(NAME turbulence-long COMMAND ${OVERSEA_PYTHON} -m unittest -v test_turbulence_long
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(turbulence-long PROPERTIES LABELS "long" ENVIRONMENT "${cli_env}" TIMEOUT 3600)

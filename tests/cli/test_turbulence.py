@@ -1,0 +1,83 @@
+"""k-omega SST through the command (issue 6): NASA TMR's flat plate with
+resolved walls on a coarse grid in CI (the case's own grid, within 2 % of
+TMR, carries the label `long`: test_turbulence_long), the same answer on 1
+and 2 ranks, and clear errors for what the model cannot take yet."""
+import json
+import pathlib
+import shutil
+import tempfile
+import unittest
+
+from test_cli import SOURCE, run
+
+FLAT_PLATE = SOURCE / "cases/verification/flat-plate-sst.yaml"
+# Every cell of the case's grid doubled in each direction: 48 x 40 cells,
+# the first one 8.5e-6 m high (the case's two first cells), the growth
+# ratio squared.
+COARSE = ["grids.plate.generator.cells=[48,40,1]",
+          "grids.plate.generator.stretching.x.core_cells=10",
+          "grids.plate.generator.stretching.y.growth_ratio=1.2996"]
+
+
+def sets(values):
+    return [a for v in values for a in ("--set", v)]
+
+
+class FlatPlateTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-sst-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def flow(self, out):
+        return json.loads((out / "summary.json").read_text())["flow"]
+
+    def test_coarse_plate_gives_the_turbulent_skin_friction(self):
+        # Measured when this was written: Cf(0.97) -1.8 % and Cd -1.1 % of
+        # TMR's finest-grid answer on this grid (TMR's own 69x49 grid is
+        # -2.4 % for Cf). A laminar layer would give Cf = 0.0003.
+        out = self.tmp / "coarse"
+        r = run("run", FLAT_PLATE, "--out", out, *sets(COARSE + ["time.steps=1500"]))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = self.flow(out)
+        self.assertLess(abs(flow["cf_error"]), 0.03, flow)
+        self.assertLess(abs(flow["cd_error"]), 0.03, flow)
+        self.assertIn("flat plate: Cf at x = 0.97008", r.stdout)
+        header = (out / "history.csv").read_text().splitlines()[0].split(",")
+        self.assertIn("residual_k", header)
+        self.assertIn("residual_omega", header)
+
+    def test_two_ranks_give_the_one_rank_answer(self):
+        cfs = []
+        for ranks in (None, 2):
+            out = self.tmp / f"r{ranks}"
+            r = run("run", FLAT_PLATE, "--out", out, *sets(COARSE + ["time.steps=150"]),
+                    mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            cfs.append(self.flow(out)["cf_at_0p97"])
+        self.assertAlmostEqual(cfs[0], cfs[1], delta=1e-6 * abs(cfs[0]))
+
+    def test_an_intensity_needs_a_free_stream(self):
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "x", "--set", "flow.free_stream=[0,0,0]",
+                "--set", "turbulence={model: sst, intensity: 0.05, viscosity_ratio: 5}")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("turbulence.intensity needs a reference speed", r.stderr)
+
+    def test_moving_grids_and_restarts_are_refused_for_now(self):
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "m", *sets(COARSE),
+                "--set", "time={mode: transient, dt: 0.01, steps: 2}",
+                "--set", "grids.plate.motion={type: constant-velocity, velocity: [0.1, 0, 0]}")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("turbulence on moving grids is not there yet", r.stderr)
+        first = self.tmp / "first"
+        r = run("run", FLAT_PLATE, "--out", first, *sets(COARSE + ["time.steps=2"]))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "second", *sets(COARSE + ["time.steps=4"]),
+                "--restart", first)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("checkpoints do not hold k and omega yet", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
