@@ -944,7 +944,10 @@ void PimpleSolver::integrate_patch(Index p, const Vec3& about, Vec3& pressure_fo
     }
     du -= du.dot(n) * n;
     const Real dn = std::abs(g.delta[f].dot(n));
-    const Vec3 dfv = m_fluid.kinematic_viscosity * du / dn * g.area_magnitude[f];
+    // Wall functions put their shear into the face eddy viscosity.
+    const Real nu_wall = m_fluid.kinematic_viscosity +
+                         (m_face_eddy_viscosity.empty() ? 0.0 : m_face_eddy_viscosity[f]);
+    const Vec3 dfv = nu_wall * du / dn * g.area_magnitude[f];
     fv += dfv;
     mo += (g.face_centre[f] - about).cross(dfp + dfv);
   }

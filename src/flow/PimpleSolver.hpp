@@ -118,6 +118,8 @@ class PimpleSolver {
   /// Eddy viscosity on every face [m²/s], added to ν in the momentum
   /// diffusion from the next outer iteration on (empty: laminar).
   void set_eddy_viscosity(const std::vector<Real>& face_nu_t);
+  /// The face eddy viscosity in use (empty: laminar) [m²/s].
+  const std::vector<Real>& face_eddy_viscosity() const { return m_face_eddy_viscosity; }
   /// Attaches a turbulence model, called at the end of every outer iteration.
   void set_turbulence(TurbulenceStep step) { m_turbulence = std::move(step); }
 

@@ -15,6 +15,12 @@ namespace oversea {
 Real skin_friction_at(const PimpleSolver& solver, Index patch, Real station, Real nu, Real speed,
                       const Communicator& comm);
 
+/// y+ of the wall cell's centre at the face nearest x = `station`: its
+/// distance from the face times u_τ = √(τ_w/ρ)/ν, τ_w as skin_friction_at
+/// takes it. Collective.
+Real wall_y_plus_at(const PimpleSolver& solver, Index patch, Real station, Real nu,
+                    const Communicator& comm);
+
 /// C_D = F_x / (½ ρ U² · length · span): the plate's viscous drag over its
 /// area (TMR: reference area 2 for a plate of length 2 and unit span).
 /// Collective.

@@ -164,6 +164,8 @@ FlowCase read_flow_case(const CaseSection& root) {
           t->where("convection"));
       spec.relaxation =
           t->optional<double>("relaxation", c.pimple.steady ? 0.7 : 1.0, Range::between(0.01, 1));
+      spec.automatic_walls =
+          t->choice("wall_treatment", {"resolved", "automatic"}, "resolved") == "automatic";
     }
     t->finish();
   }

@@ -63,6 +63,8 @@ struct TurbulenceSpec {
   Real omega = 0;                 ///< free-stream ω [1/s]
   ConvectionScheme convection = ConvectionScheme::upwind;
   Real relaxation = 1.0;  ///< implicit under-relaxation of k and ω
+  /// `wall_treatment`: resolved (y+ ≈ 1) or automatic (any y+, wall law).
+  bool automatic_walls = false;
 };
 
 struct FlowCase {

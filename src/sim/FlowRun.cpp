@@ -1046,6 +1046,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     const Real cd =
         plate_drag_coefficient(solver, plate, flow.fluid.density, v.speed, v.length, v.span);
     j["cf_station"] = v.station;
+    j["y_plus_at_station"] =
+        wall_y_plus_at(solver, plate, v.station, flow.fluid.kinematic_viscosity, comm);
     j["cf_at_0p97"] = cf;
     j["cd_plate"] = cd;
     std::string compared;
@@ -1060,6 +1062,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       j["cd_error"] = (cd - v.reference_cd) / v.reference_cd;
     }
     log.info("flat plate: Cf at x = " + fixed(v.station, 5) + " is " + fixed(cf, 6) + compared +
+             ", first-cell y+ there " + fixed(j.at("y_plus_at_station").number(), 3) +
              ", plate Cd " + fixed(cd, 6) +
              (v.reference_cd > 0
                   ? " (reference " + fixed(v.reference_cd, 6) + ", " +

@@ -164,6 +164,7 @@ void GridFlow::attach_turbulence(const ComponentGrid& grid, const FlowCase& flow
   o.convection = flow.turbulence.convection;
   o.gradient = flow.pimple.gradient;
   o.relaxation = flow.turbulence.relaxation;
+  o.automatic_wall_treatment = flow.turbulence.automatic_walls;
   const FvGeometry& g = m_solver->geometry();
   // The geometry is in the grid's placed frame, its points in its own.
   std::vector<Real> distance =

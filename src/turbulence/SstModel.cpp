@@ -7,6 +7,7 @@
 #include "core/Error.hpp"
 #include "mesh/HaloExchange.hpp"
 #include "turbulence/SstFunctions.hpp"
+#include "turbulence/WallLaw.hpp"
 
 namespace oversea {
 namespace {
@@ -15,6 +16,10 @@ namespace {
 // positive (ν_t, F1 and the ω source divide by them).
 constexpr Real k_floor_fraction = 1e-10;
 constexpr Real omega_floor_fraction = 1e-10;
+// y+ where the sublayer's u+ = y+ meets the log law (κ 0.41, B 5.2): below
+// it a wall cell is resolved (k = 0 on the wall, the cell's own
+// production), above it in the log layer.
+constexpr Real y_plus_laminar = 11.53;
 
 Real face_value(const FvGeometry& g, const std::vector<Real>& v, Index f) {
   return g.weight[f] * v[g.owner[f]] + (1 - g.weight[f]) * v[g.neighbour[f]];
@@ -72,6 +77,30 @@ SstModel::SstModel(const Communicator& comm, const LocalMesh& mesh, const FvGeom
                m_options.inflow_k / m_options.inflow_omega);
   m_f1.assign(static_cast<std::size_t>(geometry.n_cells), 1.0);
   m_nut_face.assign(static_cast<std::size_t>(geometry.n_faces), 0.0);
+  m_wall_speed.assign(static_cast<std::size_t>(geometry.n_faces), 0.0);
+  m_wall_y.assign(static_cast<std::size_t>(geometry.n_faces), 0.0);
+  m_u_tau.assign(static_cast<std::size_t>(geometry.n_faces), 0.0);
+}
+
+void SstModel::update_wall_friction(const FvGeometry& g,
+                                    const std::array<ScalarField, 3>& velocity) {
+  for (std::size_t p = 0; p < m_patches.size(); ++p) {
+    if (m_patches[p] != TurbulenceBoundary::wall)
+      continue;
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index c = g.owner[f];
+      const Vec3 n = g.area[f] / g.area_magnitude[f];
+      const std::size_t b = static_cast<std::size_t>(g.boundary_index(f));
+      // Relative to the wall's own velocity (its boundary value).
+      Vec3 u;
+      for (int i = 0; i < 3; ++i)
+        u[i] = velocity[i].cells[c] - velocity[i].boundary[b];
+      m_wall_speed[f] = (u - u.dot(n) * n).norm();
+      m_wall_y[f] = std::abs((g.face_centre[f] - g.cell_centre[c]).dot(n));
+      m_u_tau[f] = spalding_friction_velocity(m_wall_speed[f], m_wall_y[f], m_options.nu);
+    }
+  }
 }
 
 void SstModel::exchange(std::vector<Real>& values) const {
@@ -87,6 +116,17 @@ void SstModel::update_boundary_conditions(const FvGeometry& g, const std::vector
     const auto n = static_cast<std::size_t>(patch.n_faces);
     switch (m_patches[p]) {
       case TurbulenceBoundary::wall:
+        if (m_options.automatic_wall_treatment) {
+          // k: zero on the wall in the sublayer, zero gradient beyond;
+          // ω: the wall cell's value is imposed in its row (solve()).
+          bk = {BcKind::linear, std::vector<Real>(n, 0.0), std::vector<Real>(n, 0.0)};
+          for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+            const Real y_plus = m_wall_y[f] * m_u_tau[f] / m_options.nu;
+            bk.internal[f - patch.first_face] = y_plus > y_plus_laminar ? 1.0 : 0.0;
+          }
+          bw = {BcKind::fixed_gradient, std::vector<Real>(n, 0.0), {}};
+          break;
+        }
         bk = {BcKind::fixed_value, std::vector<Real>(n, 0.0), {}};
         bw = {BcKind::fixed_value, std::vector<Real>(n, 0.0), {}};
         for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
@@ -150,7 +190,34 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   }
   exchange(strain);
 
+  if (m_options.automatic_wall_treatment)
+    update_wall_friction(g, velocity);
   update_boundary_conditions(g, flux);
+  // Automatic walls: each wall cell's log-layer production (or −1: its
+  // own) and imposed ω, from its wall face(s).
+  std::vector<Real> wall_production, wall_omega;
+  if (m_options.automatic_wall_treatment) {
+    wall_production.assign(static_cast<std::size_t>(n), -1.0);
+    wall_omega.assign(static_cast<std::size_t>(n), -1.0);
+    for (std::size_t p = 0; p < m_patches.size(); ++p) {
+      if (m_patches[p] != TurbulenceBoundary::wall)
+        continue;
+      const Patch& patch = g.patches[p];
+      for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+        const Index cell = g.owner[f];
+        if (cell >= n)
+          continue;
+        const Real y = m_wall_y[f], u_tau = m_u_tau[f];
+        const Real omega_viscous = 6 * m_options.nu / (c.beta1 * y * y);
+        const Real omega_log = u_tau / (std::sqrt(c.beta_star) * c.kappa * y);
+        wall_omega[cell] = std::max(wall_omega[cell], std::hypot(omega_viscous, omega_log));
+        if (y * u_tau / m_options.nu > y_plus_laminar) {
+          wall_production[cell] =
+              std::max(wall_production[cell], u_tau * u_tau * u_tau / (c.kappa * y));
+        }
+      }
+    }
+  }
   std::vector<Vec3> grad_k = gradient(g, m_k, m_options.gradient, m_ls);
   std::vector<Vec3> grad_w = gradient(g, m_omega, m_options.gradient, m_ls);
   std::vector<Real> cross(static_cast<std::size_t>(g.n_cells), 0.0);
@@ -190,7 +257,11 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
     add_diffusion(g, diffusivity(c.sigma_k1, c.sigma_k2), m_k, grad_k, m);
     for (Index cell = 0; cell < n; ++cell) {
       const Real k = m_k.cells[cell], w = m_omega.cells[cell];
-      m.source[cell] += g.volume[cell] * sst_production(c, m_nut[cell], strain[cell], k, w);
+      const Real production =
+          !wall_production.empty() && wall_production[cell] >= 0
+              ? std::min(wall_production[cell], c.production_limiter * c.beta_star * k * w)
+              : sst_production(c, m_nut[cell], strain[cell], k, w);
+      m.source[cell] += g.volume[cell] * production;
       m.diagonal[cell] += g.volume[cell] * c.beta_star * w;
     }
     relax(m, m_k.cells, m_options.relaxation);
@@ -230,6 +301,20 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
       m.diagonal[cell] += vol * (2 * beta * w + std::max(-cd, 0.0) / w);
     }
     relax(m, m_omega.cells, m_options.relaxation);
+    if (!wall_omega.empty()) {
+      // The wall cells' ω is imposed: ω_P = ω_target, row scaled by its
+      // diagonal, its couplings dropped.
+      for (Index f = 0; f < g.n_internal_faces; ++f) {
+        if (wall_omega[g.owner[f]] > 0)
+          m.upper[f] = 0.0;
+        if (g.neighbour[f] < n && wall_omega[g.neighbour[f]] > 0)
+          m.lower[f] = 0.0;
+      }
+      for (Index cell = 0; cell < n; ++cell) {
+        if (wall_omega[cell] > 0)
+          m.source[cell] = m.diagonal[cell] * wall_omega[cell];
+      }
+    }
     impose_overset_rows(overset, m_omega.cells, n, g.n_internal_faces, g.owner, g.neighbour, m);
     report.residual_omega = normalised_residual(m_comm, g, m, m_omega.cells);
     report.iterations_omega = m_solve(m, m_omega.cells, last_outer);
@@ -260,7 +345,15 @@ void SstModel::update_eddy_viscosity(const FvGeometry& g, const std::vector<Real
   for (std::size_t p = 0; p < m_patches.size(); ++p) {
     const Patch& patch = g.patches[p];
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f)
-      m_nut_face[f] = m_patches[p] == TurbulenceBoundary::wall ? 0.0 : m_nut[g.owner[f]];
+      if (m_patches[p] != TurbulenceBoundary::wall) {
+        m_nut_face[f] = m_nut[g.owner[f]];
+      } else if (m_options.automatic_wall_treatment && m_wall_speed[f] > 0) {
+        // (ν + ν_t,w)·u_P/y = u_τ²: the wall shear of the law of the wall.
+        m_nut_face[f] =
+            std::max(m_u_tau[f] * m_u_tau[f] * m_wall_y[f] / m_wall_speed[f] - m_options.nu, 0.0);
+      } else {
+        m_nut_face[f] = 0.0;
+      }
   }
 }
 

@@ -46,6 +46,12 @@ struct SstOptions {
   GradientScheme gradient = GradientScheme::least_squares;
   /// Implicit under-relaxation of k and ω (1: none).
   Real relaxation = 1.0;
+  /// Walls: false resolves them (y+ ≈ 1: k = 0, ω = 60ν/(β1Δy²) on the
+  /// face); true is the automatic treatment for any y+ (WallLaw): the wall
+  /// cell's ω the blend √(ω_vis² + ω_log²), its shear from Spalding's law
+  /// through the wall face's eddy viscosity, and beyond the sublayer a
+  /// zero-gradient k with the log layer's production u_τ³/(κy).
+  bool automatic_wall_treatment = false;
 };
 
 /// One solve of both equations.
@@ -82,6 +88,9 @@ class SstModel {
   const std::vector<Real>& cell_eddy_viscosity() const { return m_nut; }
   /// ν_t on every face, zero on walls [m²/s]: what the momentum diffusion adds.
   const std::vector<Real>& face_eddy_viscosity() const { return m_nut_face; }
+  /// Friction velocity of every wall face under the automatic treatment
+  /// (zero elsewhere, and with resolved walls) [m/s].
+  const std::vector<Real>& friction_velocity() const { return m_u_tau; }
   /// F1 of every local cell (1 near walls, 0 in the free stream).
   const std::vector<Real>& blending() const { return m_f1; }
   const std::vector<Real>& wall_distance() const { return m_wall_distance; }
@@ -103,6 +112,11 @@ class SstModel {
   std::vector<Real> m_k_old, m_k_old_old, m_omega_old, m_omega_old_old;
   Real m_time = 0;  // level the current values are for
   std::vector<Real> m_nut, m_nut_face, m_f1;
+  // Automatic wall treatment, per face (zero off the walls): the wall cell's
+  // speed along the wall, its centre's distance and the friction velocity.
+  std::vector<Real> m_wall_speed, m_wall_y, m_u_tau;
+
+  void update_wall_friction(const FvGeometry& g, const std::array<ScalarField, 3>& velocity);
 
   void exchange(std::vector<Real>& values) const;
   void update_boundary_conditions(const FvGeometry& g, const std::vector<Real>& flux);

@@ -1,7 +1,8 @@
 """k-omega SST through the command (issue 6): NASA TMR's flat plate with
 resolved walls on a coarse grid in CI (the case's own grid, within 2 % of
-TMR, carries the label `long`: test_turbulence_long), the same answer on 1
-and 2 ranks, and clear errors for what the model cannot take yet."""
+TMR, carries the label `long`: test_turbulence_long), with wall functions
+at a first-cell y+ of 60, the same answer on 1 and 2 ranks, and clear
+errors for what the model cannot take yet."""
 import json
 import pathlib
 import shutil
@@ -11,6 +12,11 @@ import unittest
 from test_cli import SOURCE, run
 
 FLAT_PLATE = SOURCE / "cases/verification/flat-plate-sst.yaml"
+WALL_FUNCTIONS = {y: SOURCE / f"cases/verification/flat-plate-wallfn-y{y}.yaml" for y in (30, 60, 120)}
+# Cf(0.97) of flat-plate-sst.yaml, resolved walls, on its own grid, as
+# measured when the wall functions were written: what they must give
+# within 5 % (issue 6).
+RESOLVED_CF = 0.0026763
 # Every cell of the case's grid doubled in each direction: 48 x 40 cells,
 # the first one 8.5e-6 m high (the case's two first cells), the growth
 # ratio squared.
@@ -47,6 +53,17 @@ class FlatPlateTest(unittest.TestCase):
         header = (out / "history.csv").read_text().splitlines()[0].split(",")
         self.assertIn("residual_k", header)
         self.assertIn("residual_omega", header)
+
+    def test_wall_functions_at_y_plus_60_give_the_resolved_skin_friction(self):
+        # Measured when this was written: Cf 0.00269272 (+0.6 % of the
+        # resolved answer), y+ 59.3; converged by 800 iterations.
+        out = self.tmp / "y60"
+        r = run("run", WALL_FUNCTIONS[60], "--out", out, "--set", "time.steps=800")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = self.flow(out)
+        self.assertLess(abs(flow["cf_at_0p97"] - RESOLVED_CF) / RESOLVED_CF, 0.05, flow)
+        self.assertGreater(flow["y_plus_at_station"], 45)
+        self.assertLess(flow["y_plus_at_station"], 75)
 
     def test_two_ranks_give_the_one_rank_answer(self):
         cfs = []
