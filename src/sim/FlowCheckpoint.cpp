@@ -10,8 +10,9 @@
 namespace oversea {
 namespace {
 
-// 2: pressure-probe samples; 3: moving grids and free bodies, run maxima
-constexpr int format_version = 3;
+// 2: pressure-probe samples; 3: moving grids and free bodies, run maxima;
+// 4: turbulence fields
+constexpr int format_version = 4;
 
 std::filesystem::path rank_file(const std::filesystem::path& dir, int rank) {
   return dir / ("flow_rank" + std::to_string(rank) + ".bin");
@@ -64,6 +65,7 @@ void write_flow_checkpoint(const std::filesystem::path& dir, const PimpleSolver&
   out.vector(progress.min_clearance_time);
   out.vector(progress.body_records);
   write_vector(out, progress.motion_state);
+  write_vector(out, progress.turbulence_state);
   out.value(progress.moving_ghosts_until);
   solver.write_checkpoint(out);
   out.tag("end");
@@ -123,6 +125,8 @@ FlowRunProgress read_flow_checkpoint(const std::filesystem::path& run_dir, Pimpl
   p.body_records = in.vector<BodyRunRecord>();
   const auto motion = in.vector<char>();
   p.motion_state.assign(motion.begin(), motion.end());
+  const auto turbulence = in.vector<char>();
+  p.turbulence_state.assign(turbulence.begin(), turbulence.end());
   p.moving_ghosts_until = in.value<Real>();
   if (p.moving_ghosts_until != moving_ghosts_until) {
     auto until = [](Real t) {

@@ -44,6 +44,9 @@ struct FlowRunProgress {
   /// Bodies' integrators and moving grids' search hints, as the run wrote
   /// them (RigidBody, MovingOverset::write_checkpoint).
   std::string motion_state;
+  /// The turbulence model's fields (SstModel::write_checkpoint); empty when
+  /// laminar.
+  std::string turbulence_state;
   /// On several ranks, the time up to which the moving grids' ghosts were
   /// found from their prescribed motions (its time.steps); −1 for none.
   Real moving_ghosts_until = -1;

@@ -232,9 +232,6 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                          "there yet (run it laminar, or keep the grids fixed)");
       }
     }
-    if (options.restart_from)
-      throw InputError("--restart: checkpoints do not hold k and omega yet (turbulence.model " +
-                       flow.turbulence.model + ")");
   }
   const std::optional<GridMotion> motion = options.assembly ? std::nullopt : grids.front().motion;
   const std::optional<GridMotion>& frame = flow.frame;
@@ -478,6 +475,22 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     body_records = p.body_records;
     restore_motion_state(p.motion_state, source, time, bodies, trajectories,
                          mover ? &*mover : nullptr);
+    if (SstModel* turbulence = flow_solver.turbulence()) {
+      if (p.turbulence_state.empty()) {
+        throw InputError(source + ": written by a laminar run; this case has turbulence.model " +
+                         flow.turbulence.model);
+      }
+      BinaryReader in(p.turbulence_state, source);
+      try {
+        turbulence->read_checkpoint(in);
+      } catch (const InputError& e) {
+        throw InputError(source + ": " + e.what());
+      }
+      in.expect_end();
+      solver.set_eddy_viscosity(turbulence->face_eddy_viscosity());
+    } else if (!p.turbulence_state.empty()) {
+      throw InputError(source + ": written by a run with a turbulence model; this case is laminar");
+    }
     if (mover)
       flow_solver.match_overset_pattern();
     else if (motion)
@@ -504,6 +517,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     p.min_clearance_time = min_clearance_time;
     p.body_records = body_records;
     p.motion_state = motion_state(bodies, mover ? &*mover : nullptr);
+    if (const SstModel* turbulence = flow_solver.turbulence()) {
+      BinaryWriter w;
+      turbulence->write_checkpoint(w);
+      p.turbulence_state = w.bytes();
+    }
     p.moving_ghosts_until = moving_ghosts_until;
     return p;
   };

@@ -81,19 +81,35 @@ class FlatPlateTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("turbulence.intensity needs a reference speed", r.stderr)
 
-    def test_moving_grids_and_restarts_are_refused_for_now(self):
+    def test_a_restart_continues_bit_for_bit(self):
+        args = sets(COARSE + ["time.steps=30", "output.checkpoint_interval=12"])
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "straight", *args)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "first", *args, "--stop-after", "12")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "second", *args, "--restart", self.tmp / "first")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        a = (self.tmp / "straight/history.csv").read_text().splitlines()
+        b = (self.tmp / "second/history.csv").read_text().splitlines()
+        self.assertEqual(len(a), 31)
+        self.assertEqual(a, b)  # residual_k and residual_omega included
+        self.assertEqual(self.flow(self.tmp / "straight")["cf_at_0p97"],
+                         self.flow(self.tmp / "second")["cf_at_0p97"])
+        # A laminar checkpoint does not fit a turbulent case.
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "laminar", *sets(COARSE + ["time.steps=2"]),
+                "--set", "turbulence={model: laminar}")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        r = run("run", FLAT_PLATE, "--out", self.tmp / "third", *sets(COARSE + ["time.steps=4"]),
+                "--restart", self.tmp / "laminar")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("written by a laminar run", r.stderr)
+
+    def test_moving_grids_are_refused_for_now(self):
         r = run("run", FLAT_PLATE, "--out", self.tmp / "m", *sets(COARSE),
                 "--set", "time={mode: transient, dt: 0.01, steps: 2}",
                 "--set", "grids.plate.motion={type: constant-velocity, velocity: [0.1, 0, 0]}")
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("turbulence on moving grids is not there yet", r.stderr)
-        first = self.tmp / "first"
-        r = run("run", FLAT_PLATE, "--out", first, *sets(COARSE + ["time.steps=2"]))
-        self.assertEqual(r.returncode, 0, r.stderr)
-        r = run("run", FLAT_PLATE, "--out", self.tmp / "second", *sets(COARSE + ["time.steps=4"]),
-                "--restart", first)
-        self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("checkpoints do not hold k and omega yet", r.stderr)
 
 
 if __name__ == "__main__":
