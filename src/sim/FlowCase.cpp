@@ -174,7 +174,7 @@ FlowCase read_flow_case(const CaseSection& root) {
     VerificationSpec spec;
     spec.type = v->choice("type", {"ghia-cavity", "manufactured-solution", "cylinder", "sphere",
                                    "taylor-green", "uniform-flow", "frame-comparison", "light-body",
-                                   "settling-sphere", "flat-plate"});
+                                   "settling-sphere", "flat-plate", "resistance"});
     if (spec.type == "ghia-cavity") {
       spec.reynolds = v->required<int>("reynolds");
       if (spec.reynolds != 100 && spec.reynolds != 400 && spec.reynolds != 1000) {
@@ -191,6 +191,11 @@ FlowCase read_flow_case(const CaseSection& root) {
       spec.station = v->optional<double>("station", spec.station);
       spec.reference_cf = v->optional<double>("reference_cf", 0.0, Range::non_negative());
       spec.reference_cd = v->optional<double>("reference_cd", 0.0, Range::non_negative());
+    } else if (spec.type == "resistance") {
+      spec.wall_patch = v->optional<std::string>("wall", "wall");
+      spec.speed = v->required<double>("speed", Range::positive());
+      spec.area = v->required<double>("area", Range::positive());
+      spec.reference_ct = v->optional<double>("reference_ct", 0.0, Range::non_negative());
     } else if (spec.type == "cylinder") {
       spec.diameter = v->required<double>("diameter", Range::positive());
       spec.speed = v->required<double>("speed", Range::positive());

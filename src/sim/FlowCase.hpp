@@ -18,7 +18,7 @@ namespace oversea {
 struct VerificationSpec {
   /// ghia-cavity, manufactured-solution, cylinder, sphere, taylor-green,
   /// uniform-flow, frame-comparison (wall, analysis_start), light-body,
-  /// settling-sphere (body, reference_velocity), flat-plate
+  /// settling-sphere (body, reference_velocity), flat-plate, resistance
   std::string type;
   int reynolds = 0;       ///< ghia-cavity: Ghia's tables exist for 100, 400, 1000
   std::string data_file;  ///< ghia-cavity: reference data, relative to the case file
@@ -41,6 +41,9 @@ struct VerificationSpec {
   /// with (from the case: NASA TMR's finest-grid SST answers).
   Real length = 2.0, station = 0.97008;
   Real reference_cf = 0, reference_cd = 0;
+  /// resistance: the hull's wetted area [m²] and the measured C_T (wall
+  /// patch and speed as above).
+  Real area = 1.0, reference_ct = 0;
 };
 
 /// A Lamb–Oseen vortex about an axis parallel to z added to the initial

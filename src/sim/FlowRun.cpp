@@ -1087,6 +1087,34 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                         fixed(100 * (cd - v.reference_cd) / v.reference_cd, 3) + " %)"
                   : std::string()));
   }
+  if (flow.verification && flow.verification->type == "resistance") {
+    // C_T = drag / (½ ρ U² S), the drag along the free stream.
+    const VerificationSpec& v = *flow.verification;
+    const Index hull = local.topology.find_patch(v.wall_patch);
+    if (hull < 0)
+      throw InputError("verification.wall: the grids have no patch '" + v.wall_patch + "'");
+    if (!(flow.free_stream.norm() > 0))
+      throw InputError("verification.type resistance needs a non-zero flow.free_stream");
+    const Vec3 along = flow.free_stream.normalized();
+    Vec3 fp, fv;
+    solver.patch_force(hull, fp, fv);
+    const Real q = 0.5 * flow.fluid.density * v.speed * v.speed * v.area;
+    const Real ct = (fp + fv).dot(along) / q;
+    j["ct"] = ct;
+    j["ct_friction"] = fv.dot(along) / q;
+    j["ct_pressure"] = fp.dot(along) / q;
+    j["resistance_n"] = (fp + fv).dot(along);
+    if (v.reference_ct > 0) {
+      j["ct_reference"] = v.reference_ct;
+      j["ct_error"] = (ct - v.reference_ct) / v.reference_ct;
+    }
+    log.info(
+        "resistance: Ct " + fixed(ct, 5) + " = friction " + fixed(j.at("ct_friction").number(), 5) +
+        " + pressure " + fixed(j.at("ct_pressure").number(), 5) +
+        (v.reference_ct > 0 ? " (measured " + fixed(v.reference_ct, 5) + ", " +
+                                  fixed(100 * (ct - v.reference_ct) / v.reference_ct, 3) + " %)"
+                            : std::string()));
+  }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =
         compare_with_ghia(solver, options.case_directory / flow.verification->data_file,
