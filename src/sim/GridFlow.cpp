@@ -167,9 +167,13 @@ void GridFlow::attach_turbulence(const ComponentGrid& grid, const FlowCase& flow
   o.automatic_wall_treatment = flow.turbulence.automatic_walls;
   const FvGeometry& g = m_solver->geometry();
   // The geometry is in the grid's placed frame, its points in its own.
+  // Without walls (a free stream, a channel of slip planes) every cell is
+  // far from one: F1 = F2 = 0, the k-ε branch.
   std::vector<Real> distance =
-      wall_distance(m_local.topology, transform_points(m_local.topology.points, grid.transform), g,
-                    walls, m_comm);
+      walls.empty() ? std::vector<Real>(static_cast<std::size_t>(g.n_cells), 1e30)
+                    : wall_distance(m_local.topology,
+                                    transform_points(m_local.topology.points, grid.transform), g,
+                                    walls, m_comm);
   // k and ω reuse the momentum matrix and Krylov solver (same pattern).
   const bool steady = flow.pimple.steady;
   auto solve = [this, options, steady](const FaceMatrix& m, std::vector<Real>& x, bool final) {

@@ -9,6 +9,8 @@ import shutil
 import tempfile
 import unittest
 
+from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
 from test_cli import SOURCE, run
 
 FLAT_PLATE = SOURCE / "cases/verification/flat-plate-sst.yaml"
@@ -23,6 +25,19 @@ RESOLVED_CF = 0.0026763
 COARSE = ["grids.plate.generator.cells=[48,40,1]",
           "grids.plate.generator.stretching.x.core_cells=10",
           "grids.plate.generator.stretching.y.growth_ratio=1.2996"]
+
+
+def cell_arrays(path, names):
+    """The named cell arrays of a .vtu file, as lists."""
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    data = reader.GetOutput().GetCellData()
+    out = {}
+    for name in names:
+        a = data.GetArray(name)
+        out[name] = [a.GetValue(i) for i in range(a.GetNumberOfTuples())]
+    return out
 
 
 def sets(values):
@@ -64,6 +79,25 @@ class FlatPlateTest(unittest.TestCase):
         self.assertLess(abs(flow["cf_at_0p97"] - RESOLVED_CF) / RESOLVED_CF, 0.05, flow)
         self.assertGreater(flow["y_plus_at_station"], 45)
         self.assertLess(flow["y_plus_at_station"], 75)
+
+    def test_overset_free_stream_keeps_its_velocity_and_decays_its_turbulence(self):
+        # A uniform stream through a turned overset patch, no walls (F1 = 0):
+        # the velocity must stay uniform through k and omega's receptor rows,
+        # and away from the inflow k and omega decay as dk/dt = -beta* omega k,
+        # d omega/dt = -beta2 omega^2 say: after 1 s from k = 1e-4, omega = 1,
+        # omega = 1/(1 + 0.0828) and k = 1e-4 (1 + 0.0828)^(-0.09/0.0828).
+        out = self.tmp / "uniform"
+        r = run("run", SOURCE / "cases/verification/uniform-flow-overset.yaml", "--out", out,
+                "--set", "turbulence={model: sst, k: 1.0e-4, omega: 1.0}")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertLess(self.flow(out)["max_velocity_deviation"], 1e-12)
+        k_exact = 1e-4 * (1 + 0.0828) ** (-0.09 / 0.0828)
+        omega_exact = 1 / (1 + 0.0828)
+        arrays = cell_arrays(out / "vtk/overset_20.vtu", ("k", "omega", "iblank"))
+        k = [v for v, i in zip(arrays["k"], arrays["iblank"]) if i != 0]
+        omega = [v for v, i in zip(arrays["omega"], arrays["iblank"]) if i != 0]
+        self.assertAlmostEqual(min(k) / k_exact, 1.0, delta=5e-3)
+        self.assertAlmostEqual(min(omega) / omega_exact, 1.0, delta=5e-3)
 
     def test_two_ranks_give_the_one_rank_answer(self):
         cfs = []
