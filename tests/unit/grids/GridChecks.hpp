@@ -30,6 +30,17 @@ void expect_closed_outward(const SurfaceMesh& surface);
 /// Observed order log(e_coarse/e_fine)/log(2) of two errors on grids refined by 2.
 Real observed_order(Real e_coarse, Real e_fine);
 
+/// Checks that a quantity computed with 1, 2 and 4 times the samples (`q`)
+/// converges at second order: the observed order at least 1.8, the issue's
+/// bound, and 2 ± 0.05, which a clustering that misses a pole's singular
+/// slope (order ≈ 1.85) fails. Returns the Richardson extrapolation.
+inline Real expect_second_order(const Real (&q)[3], const char* what) {
+  const Real p = observed_order(q[1] - q[0], q[2] - q[1]);
+  EXPECT_GE(p, 1.8) << what;
+  EXPECT_NEAR(p, 2.0, 0.05) << what;
+  return q[2] + (q[2] - q[1]) / 3;
+}
+
 /// Adds a failure unless `make()` throws InputError whose message contains every
 /// one of `needles`.
 template <class F>

@@ -141,15 +141,9 @@ TEST(SubmarineMeridian, VolumeAndAreaConvergeToTheClosedForm) {
       volume[k] = hull.exact_volume();
       area[k] = hull.exact_area();
     }
-    const Real p_volume = test::observed_order(volume[1] - volume[0], volume[2] - volume[1]);
-    const Real p_area = test::observed_order(area[1] - area[0], area[2] - area[1]);
-    EXPECT_GE(p_volume, 1.8);
-    EXPECT_GE(p_area, 1.8);
-    EXPECT_NEAR(p_volume, 2.0, 0.05);  // measured 2.000
-    EXPECT_NEAR(p_area, 2.0, 0.05);
+    const Real v = test::expect_second_order(volume, "volume");  // measured 2.000
+    const Real a = test::expect_second_order(area, "area");
     const Closed exact = closed_form(base);
-    const Real v = volume[2] + (volume[2] - volume[1]) / 3;
-    const Real a = area[2] + (area[2] - area[1]) / 3;
     EXPECT_NEAR(v, exact.volume, 1e-7 * exact.volume);
     EXPECT_NEAR(a, exact.area, 1e-7 * exact.area);
     // Inside the circumscribed cylinder (the hull is convex).

@@ -116,18 +116,12 @@ TEST(SuboffMeridian, VolumeAndAreaConvergeAtSecondOrder) {
     volume[k] = hull.exact_volume();
     area[k] = hull.exact_area();
   }
-  const Real p_volume = test::observed_order(volume[1] - volume[0], volume[2] - volume[1]);
-  const Real p_area = test::observed_order(area[1] - area[0], area[2] - area[1]);
-  EXPECT_GE(p_volume, 1.8);
-  EXPECT_GE(p_area, 1.8);
-  // Sharper: the clustered samples give 2.000; samples uniform in x on the bow
-  // would give 1.85 (the r ∝ x^(1/2.1) pole), which the bound above lets through.
-  EXPECT_NEAR(p_volume, 2.0, 0.05);
-  EXPECT_NEAR(p_area, 2.0, 0.05);
+  // The clustered samples give 2.000; samples uniform in x on the bow would
+  // give 1.85 (the r ∝ x^(1/2.1) pole).
+  const Real v = test::expect_second_order(volume, "volume");
+  const Real a = test::expect_second_order(area, "area");
   // Richardson's extrapolation against suboff_hull.json "derived" (quadrature
   // of the same equations, 6 decimals): 0.699211 m³ and 5.988264 m².
-  const Real v = volume[2] + (volume[2] - volume[1]) / 3;
-  const Real a = area[2] + (area[2] - area[1]) / 3;
   EXPECT_NEAR(v, 0.699211, 1e-6);
   EXPECT_NEAR(a, 5.988264, 1e-6);
   // Volume scales with the cube, area with the square of the scale.
