@@ -39,6 +39,7 @@ compare arbitrary commands::
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 import os
 import platform
@@ -292,6 +293,24 @@ def stats(values: Sequence[float]) -> dict:
 def summarize(runs: Sequence[dict], keys: Sequence[str]) -> dict:
     """``stats`` of each numeric key over a contender's runs."""
     return {k: stats([r[k] for r in runs if isinstance(r.get(k), (int, float))]) for k in keys}
+
+
+def load_module(path: str | os.PathLike, name: str):
+    """Loads the Python file `path` as module `name` (bench scripts share
+    helpers across folders that are not packages, and several files share a
+    file name, so each is loaded under its own name)."""
+    spec = importlib.util.spec_from_file_location(name, path)
+    module = importlib.util.module_from_spec(spec)
+    sys.modules[name] = module  # dataclasses look their module up there
+    spec.loader.exec_module(module)
+    return module
+
+
+def contender_entry(c: Contender, keys: Sequence[str]) -> dict:
+    """A contender's runs and their summary over `keys`, or why it did not run."""
+    if c.unavailable:
+        return {"not_available": c.unavailable, "runs": c.runs}
+    return {"runs": c.runs, "summary": summarize(c.runs, keys)}
 
 
 def machine_info() -> dict:

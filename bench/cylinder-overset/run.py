@@ -205,9 +205,7 @@ def progress(c: harness.Contender, row: dict) -> None:
 
 
 def block_entry(c: harness.Contender) -> dict:
-    if c.unavailable:
-        return {"not_available": c.unavailable, "runs": c.runs}
-    return {"runs": c.runs, "summary": harness.summarize(c.runs, METRICS)}
+    return harness.contender_entry(c, METRICS)
 
 
 def ratio(block: dict, ours: str, theirs: str, key: str) -> float | None:
