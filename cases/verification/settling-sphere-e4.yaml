@@ -5,9 +5,9 @@
 # Pa s, so nu = 6.042e-05 m^2/s), settles under gravity. Measured terminal
 # velocity 0.128 m/s (Re 31.9). Axes as in the seed: z down, the container's
 # top at z = 0 and its bottom at z = 0.16 m, gravity along +z.
-# The sphere's O-grid (to r = 20 mm) moves with it over a Cartesian
-# background of 2.5 mm cells with no-slip walls; every corrector re-assembles
-# the two. Its weight and buoyancy are added analytically; the flow gives
+# The sphere's O-grid (to r = 20 mm, 16 cells an edge) moves with it over
+# a Cartesian background (1.25 mm cells about the path) with no-slip
+# walls; every corrector re-assembles the two. Its weight and buoyancy are added analytically; the flow gives
 # the rest (drag, added mass, history). Newton's Jacobian takes the added
 # mass of a sphere, half the displaced fluid's.
 # verification settling-sphere: terminal_velocity, the largest settling
@@ -23,7 +23,14 @@ grids:
       type: cartesian-box
       min: [-0.05, -0.05, 0.0]
       max: [0.05, 0.05, 0.16]
-      cells: [40, 40, 64]
+      cells: [56, 56, 116]
+      # 1.25 mm cells (d/12) where the sphere passes, growing outside: on
+      # the uniform 2.5 mm cells of E1 the terminal velocity was 0.12111
+      # m/s (-5.4 %), here 0.12212 m/s (-4.6 %).
+      stretching:
+        x: {kind: core, from: -0.0225, to: 0.0225, core_cells: 36}
+        y: {kind: core, from: -0.0225, to: 0.0225, core_cells: 36}
+        z: {kind: core, from: 0.01, to: 0.13, core_cells: 96}
     patches:
       x_min: {type: wall}
       x_max: {type: wall}
@@ -36,7 +43,7 @@ grids:
       type: sphere-o-grid
       radius: 0.0075
       outer_radius: 0.02
-      n_per_edge: 12
+      n_per_edge: 16
       first_cell_height: 0.0003
       growth_ratio: 1.15
     transform: {translation: [0.0, 0.0, 0.0325]}
