@@ -30,6 +30,20 @@ ActuatedCommand::ActuatedCommand(const ActuatorOptions& actuator, const CommandS
   }
 }
 
+void ActuatedCommand::command(Real time, Real value) {
+  require_input(std::isfinite(time) && std::isfinite(value),
+                "actuated command: a command needs a finite time and value");
+  require_input(time >= m_times.back(),
+                "actuated command: a command at t = " + std::to_string(time) +
+                    " s is before the last one at " + std::to_string(m_times.back()) + " s");
+  if (value == m_phases.back().target())
+    return;
+  Actuator a = m_phases.back();
+  a.command(time, value);
+  m_times.push_back(time);
+  m_phases.push_back(a);
+}
+
 const Actuator& ActuatedCommand::at(Real time) const {
   require_input(time >= m_start_time,
                 "actuated command: t = " + std::to_string(time) +

@@ -20,6 +20,13 @@ class ActuatedCommand {
   /// InputError from the actuator's options.
   ActuatedCommand(const ActuatorOptions& actuator, const CommandSchedule& schedule,
                   Real start_time = 0);
+  /// A command issued at `time` (not before the last one; InputError
+  /// otherwise), e.g. by an autopilot sampling once a step: the response
+  /// hands over smoothly from its state at `time`. A command equal to the
+  /// one in force adds nothing.
+  void command(Real time, Real value);
+  /// The value last commanded.
+  Real target() const { return m_phases.back().target(); }
   /// δ at `time` (InputError before start_time).
   Real value(Real time) const;
   /// dδ/dt at `time`.

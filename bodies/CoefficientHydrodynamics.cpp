@@ -139,6 +139,16 @@ Vec6 CoefficientHydrodynamics::velocity_load(const Vec6& velocity) const {
   return f;
 }
 
+Real CoefficientHydrodynamics::roll_orientation_derivative(Real incidence) const {
+  // Central difference: every velocity term is quadratic in the speed, so at
+  // unit speed K / (½ρL³) is K'.
+  const Real h = 1e-4;
+  const Real k_plus = velocity_load(translation_direction(incidence, h))(3);
+  const Real k_minus = velocity_load(translation_direction(incidence, -h))(3);
+  const Real l = m_options.length;
+  return (k_plus - k_minus) / (2 * h) / (0.5 * m_options.density * l * l * l);
+}
+
 Vec6 CoefficientHydrodynamics::load(const BodyState& state) const {
   return velocity_load(state.velocity) - m_added_mass * state.acceleration;
 }

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bodies/BodyState.hpp"
+#include "bodies/FlowAngles.hpp"
 #include "bodies/HydrodynamicDerivatives.hpp"
 #include "bodies/LoadFunction.hpp"
 
@@ -63,6 +64,13 @@ class CoefficientHydrodynamics {
   /// `velocity` (the exact Jacobian of velocity_load; at straight-ahead
   /// motion u = U its linear entries are ½ρL^k C' U, e.g. D(2,2) = ½ρL²Z'_w U).
   HydrodynamicDerivatives derivatives(const Vec6& velocity) const;
+  /// Hydrodynamic roll stability derivative ∂K'/∂Φ at Φ = 0 (seed 5.2) for
+  /// steady translation at incidence Θ `incidence` [rad]: the change of
+  /// K' = K/(½ρL³U²) with the cross-flow's orientation (FlowAngles), per
+  /// rad, at no rotation. Positive destabilises a rising boat (its roll turns
+  /// the cross-flow so the sail's lift rolls it further); with the terms here
+  /// it is −K'_v sin Θ cos Θ plus the cross-flow term's share.
+  Real roll_orientation_derivative(Real incidence) const;
   /// −∂F_H/∂ṡ [kg, kg m, kg m²].
   const Mat6& added_mass() const { return m_added_mass; }
   /// Value of coefficient `name` (0 if absent; InputError if unknown).

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -33,6 +34,12 @@ std::string with_position(const std::string& file, const YAML::Mark& mark) {
   return mark.is_null() ? file : file + ":" + position(mark);
 }
 
+/// "file:line:col" of a converted node (the included file's name for its nodes).
+std::string location_of(const std::string& file, const CaseOrigin& origin) {
+  return (origin.file.empty() ? file : origin.file) + ":" + std::to_string(origin.line) + ":" +
+         std::to_string(origin.column);
+}
+
 std::string kind_name(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Sequence:
@@ -50,8 +57,10 @@ std::string kind_name(const YAML::Node& node) {
 /// keys. For an override value every node gets the override as its origin.
 class Converter {
  public:
-  Converter(std::string file, std::string override_text)
-      : m_file(std::move(file)), m_override(std::move(override_text)) {}
+  /// `included`: the nodes come from a file the case includes, and their
+  /// origins name it.
+  Converter(std::string file, std::string override_text, bool included = false)
+      : m_file(std::move(file)), m_override(std::move(override_text)), m_included(included) {}
 
   void convert(const YAML::Node& from, CaseNode& to, const std::string& path, int depth) {
     if (depth > max_depth || ++m_n_nodes > max_nodes) {
@@ -119,12 +128,12 @@ class Converter {
 
   CaseOrigin origin(const YAML::Mark& mark) const {
     if (!m_override.empty()) {
-      return CaseOrigin{0, 0, m_override};
+      return CaseOrigin{0, 0, m_override, {}};
     }
     if (mark.is_null()) {
       return CaseOrigin{};
     }
-    return CaseOrigin{mark.line + 1, mark.column + 1, ""};
+    return CaseOrigin{mark.line + 1, mark.column + 1, "", m_included ? m_file : std::string()};
   }
 
   [[noreturn]] void fail(const YAML::Mark& mark, const std::string& path,
@@ -136,6 +145,7 @@ class Converter {
 
   std::string m_file;
   std::string m_override;
+  bool m_included = false;
   std::size_t m_n_nodes = 0;
 };
 
@@ -208,7 +218,7 @@ class Override {
         // A missing intermediate mapping: create it, owned by this override.
         slot = std::make_unique<CaseNode>();
         slot->kind = CaseNode::Kind::mapping;
-        slot->origin = CaseOrigin{0, 0, m_text};
+        slot->origin = CaseOrigin{0, 0, m_text, {}};
       }
       node = slot.get();
     }
@@ -228,7 +238,7 @@ class Override {
           return entry.value;
         }
       }
-      node.entries.push_back(CaseNode::Entry{segment, CaseOrigin{0, 0, m_text}, nullptr});
+      node.entries.push_back(CaseNode::Entry{segment, CaseOrigin{0, 0, m_text, {}}, nullptr});
       return node.entries.back().value;
     }
     if (node.kind == CaseNode::Kind::sequence) {
@@ -348,13 +358,13 @@ void emit(YAML::Emitter& out, const CaseNode& node) {
 
 }  // namespace
 
-CaseDocument CaseDocument::load(const std::filesystem::path& file,
-                                const std::vector<std::string>& overrides) {
-  const std::string name = file.string();
+namespace {
+
+std::string read_case_text(const std::string& name, const std::string& what) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> stream(std::fopen(name.c_str(), "rb"),
                                                          &std::fclose);
   if (!stream) {
-    throw InputError("cannot read case file '" + name + "': " + std::strerror(errno));
+    throw InputError("cannot read " + what + " '" + name + "': " + std::strerror(errno));
   }
   std::string text;
   char buffer[1 << 16];
@@ -364,13 +374,14 @@ CaseDocument CaseDocument::load(const std::filesystem::path& file,
   }
   // fopen succeeds on a directory; the read then fails with EISDIR.
   if (std::ferror(stream.get())) {
-    throw InputError("cannot read case file '" + name + "': " + std::strerror(errno));
+    throw InputError("cannot read " + what + " '" + name + "': " + std::strerror(errno));
   }
-  return parse(text, name, overrides);
+  return text;
 }
 
-CaseDocument CaseDocument::parse(const std::string& text, const std::string& file_name,
-                                 const std::vector<std::string>& overrides) {
+/// The one YAML mapping of `text` converted into `to`.
+void convert_document(const std::string& text, const std::string& file_name, bool included,
+                      CaseNode& to) {
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
@@ -389,9 +400,92 @@ CaseDocument CaseDocument::parse(const std::string& text, const std::string& fil
     throw InputError(with_position(file_name, root.Mark()) +
                      ": expected a mapping of keys at the top of the case, got " + kind_name(root));
   }
+  Converter(file_name, "", included).convert(root, to, "", 0);
+}
+
+/// Adds to mapping `to` every key of mapping `from` it lacks; where both hold
+/// a mapping under one key, merges them the same way. The case's own values
+/// win: an included file gives defaults.
+void merge_defaults(CaseNode& to, CaseNode& from) {
+  for (CaseNode::Entry& entry : from.entries) {
+    auto it = std::find_if(to.entries.begin(), to.entries.end(),
+                           [&](const CaseNode::Entry& e) { return e.key == entry.key; });
+    if (it == to.entries.end()) {
+      to.entries.push_back(std::move(entry));
+    } else if (it->value->kind == CaseNode::Kind::mapping &&
+               entry.value->kind == CaseNode::Kind::mapping) {
+      merge_defaults(*it->value, *entry.value);
+    }
+  }
+}
+
+/// Replaces the top-level `include:` (a file name or a list of them, relative
+/// to the including file) by the keys of those files that the case does not
+/// set itself. Included files may include others; a cycle is an error.
+void resolve_includes(CaseNode& root, const std::string& file_name,
+                      std::vector<std::filesystem::path>& chain) {
+  auto it = std::find_if(root.entries.begin(), root.entries.end(),
+                         [](const CaseNode::Entry& e) { return e.key == "include"; });
+  if (it == root.entries.end()) {
+    return;
+  }
+  CaseNode::Entry entry = std::move(*it);
+  root.entries.erase(it);
+  const std::string where = location_of(file_name, entry.key_origin);
+  std::vector<const CaseNode*> names;
+  if (entry.value->kind == CaseNode::Kind::scalar) {
+    names.push_back(entry.value.get());
+  } else if (entry.value->kind == CaseNode::Kind::sequence) {
+    for (const auto& item : entry.value->items) {
+      names.push_back(item.get());
+    }
+  }
+  if (names.empty()) {
+    throw InputError(where + ": include: expected a file name or a list of file names");
+  }
+  const std::filesystem::path directory = std::filesystem::path(file_name).parent_path();
+  for (const CaseNode* name : names) {
+    if (name->kind != CaseNode::Kind::scalar || name->text.empty()) {
+      throw InputError(where + ": include: expected a file name, got a " +
+                       (name->kind == CaseNode::Kind::mapping ? "mapping" : "list or empty value"));
+    }
+    const std::filesystem::path path = directory / name->text;
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+    if (std::find(chain.begin(), chain.end(), canonical) != chain.end()) {
+      throw InputError(where + ": include: '" + path.string() +
+                       "' includes itself (directly or through another file)");
+    }
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError(where + ": include: no file '" + path.string() +
+                       "' (names are relative to the including file)");
+    }
+    CaseNode included;
+    convert_document(read_case_text(path.string(), "included case file"), path.string(), true,
+                     included);
+    chain.push_back(canonical);
+    resolve_includes(included, path.string(), chain);
+    chain.pop_back();
+    merge_defaults(root, included);
+  }
+}
+
+}  // namespace
+
+CaseDocument CaseDocument::load(const std::filesystem::path& file,
+                                const std::vector<std::string>& overrides) {
+  const std::string name = file.string();
+  return parse(read_case_text(name, "case file"), name, overrides);
+}
+
+CaseDocument CaseDocument::parse(const std::string& text, const std::string& file_name,
+                                 const std::vector<std::string>& overrides) {
   auto tree = std::make_shared<CaseTree>();
   tree->file_name = file_name;
-  Converter(file_name, "").convert(root, tree->root, "", 0);
+  convert_document(text, file_name, false, tree->root);
+  std::error_code ec;
+  std::vector<std::filesystem::path> chain = {std::filesystem::weakly_canonical(file_name, ec)};
+  resolve_includes(tree->root, file_name, chain);
   for (const std::string& text_of_override : overrides) {
     Override(text_of_override).apply(tree->root);
   }

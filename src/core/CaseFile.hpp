@@ -2,6 +2,12 @@
 // Loading a YAML case file, applying `--set key.path=value` overrides, and
 // writing back the effective case (DESIGN.md, "Case file" and "Command line").
 //
+// Includes: a top-level `include: file.yaml` (or a list of files, relative to
+// the including file) gives defaults: every key of the included file that the
+// case does not set itself is added, mappings merged key by key, lists taken
+// whole. Overrides apply after the merge, so `--set` reaches included keys,
+// and messages name the included file and line for its values.
+//
 // Overrides: `path=value`, path segments separated by '.'. On a mapping a
 // segment is a key (missing intermediate mappings are created); on a list a
 // number is an index (`grids.0.generator.n=32`) and a name selects the element

@@ -28,10 +28,11 @@ std::string location(const std::string& file, const CaseOrigin& origin) {
   if (!origin.override_text.empty()) {
     return "--set " + origin.override_text;
   }
+  const std::string& from = origin.file.empty() ? file : origin.file;
   if (origin.line <= 0) {
-    return file;
+    return from;
   }
-  return file + ":" + std::to_string(origin.line) + ":" + std::to_string(origin.column);
+  return from + ":" + std::to_string(origin.line) + ":" + std::to_string(origin.column);
 }
 
 std::string child_path(const std::string& path, const std::string& key) {

@@ -40,6 +40,9 @@ struct CaseOrigin {
   int line = 0;
   int column = 0;
   std::string override_text;
+  /// The file the node was read from when it is not the case file itself
+  /// (a file the case includes); empty for the case file.
+  std::string file;
 };
 
 /// One node of a parsed case. Internal to src/core: CaseDocument builds the

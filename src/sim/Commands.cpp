@@ -18,6 +18,8 @@
 #include "sim/FlowRun.hpp"
 #include "sim/FrameComparison.hpp"
 #include "sim/LightBodyComparison.hpp"
+#include "sim/ManoeuvreCase.hpp"
+#include "sim/ManoeuvreRun.hpp"
 #include "sim/ManufacturedSolution.hpp"
 #include "sim/MeshStage.hpp"
 #include "sim/OutputDirectory.hpp"
@@ -143,12 +145,73 @@ std::vector<std::vector<ComponentGrid>> refined_levels(const CaseDocument& doc,
   return out;
 }
 
+// A fast-mode case: one submarine, coefficient loads, no grids (issue 8).
+// Its outputs are a CFD run's: log, effective case, history, summary, VTK.
+int execute_manoeuvre(Mode mode, const CaseDocument& doc, const CaseHeader& header,
+                      const std::string& case_label, const CommandArguments& args,
+                      const Communicator& comm, Log& log) {
+  const auto start = std::chrono::steady_clock::now();
+  const CaseSection root = doc.root();
+  const ManoeuvreCase mc = read_manoeuvre_case(
+      root, mode == Mode::demo ? std::filesystem::path(".") : args.case_file.parent_path());
+  root.finish();
+  if (mode == Mode::check) {
+    log.info("case " + case_label + " is valid: fast mode, submarine '" + mc.options.name + "', " +
+             std::to_string(mc.steps) + " steps");
+    return 0;
+  }
+  if (mode == Mode::mesh)
+    throw InputError(case_label +
+                     ": a fast-mode case (hydrodynamics: coefficients) has no grids "
+                     "to mesh; use oversea run");
+  if (args.restart || args.stop_after > 0)
+    throw InputError(
+        "--restart/--stop-after: a fast-mode run takes seconds and keeps no "
+        "checkpoint; run it from the start");
+  const std::filesystem::path out_path =
+      args.out ? *args.out : std::filesystem::path("out") / header.name;
+  const OutputDirectory out(out_path, comm.rank() == 0);
+  if (comm.rank() != 0)
+    return 0;  // one body, no flow: rank 0 does it all
+  log.open_file(out.log());
+  write_file_atomically(out.effective_case(), doc.dump());
+  log_banner(log, comm, mode, case_label);
+  log.info("case '" + header.name + "'" +
+           (header.description.empty() ? "" : ": " + header.description));
+  log.info("output directory " + out.root().string());
+  Json summary = Json::object();
+  summary["oversea_version"] = oversea_version();
+  summary["command"] = mode_name(mode);
+  summary["case"] = header.name;
+  summary["case_file"] = case_label;
+  summary["ranks"] = comm.size();
+  summary["status"] = "running";
+  summary["solver"] = "none: fast mode, loads from the coefficient model";
+  summary["cells_total"] = 0;
+  try {
+    summary["manoeuvre"] = run_manoeuvre(mc, out, header.write_vtk, log);
+    summary["wall_time_s"] =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    summary["status"] = "ok";
+    out.write_summary(summary);
+  } catch (const Error& e) {
+    summary["status"] = "failed";
+    summary["error"] = e.what();
+    summary["exit_status"] = static_cast<int>(e.status());
+    out.write_summary(summary);
+    throw;
+  }
+  return 0;
+}
+
 int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
             const std::string& fallback_name, const CommandArguments& args,
             const Communicator& comm, Log& log) {
   const auto start = std::chrono::steady_clock::now();
   const CaseSection root = doc.root();
   const CaseHeader header = read_header(root, fallback_name);
+  if (is_fast_mode(root))
+    return execute_manoeuvre(mode, doc, header, case_label, args, comm, log);
   std::vector<ComponentGrid> grids = read_component_grids(root);
   const AssemblyOptions assembly_options = read_assembly_options(root);
   std::optional<FlowCase> flow;

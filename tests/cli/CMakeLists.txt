@@ -10,6 +10,10 @@ set_tests_properties(cli PROPERTIES LABELS "cli" ENVIRONMENT "${cli_env}" TIMEOU
 file(GLOB_RECURSE case_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*.yaml)
 foreach(case_file ${case_files})
   file(RELATIVE_PATH case_name ${PROJECT_SOURCE_DIR}/cases ${case_file})
+  # Files other cases include (`include:`) are parts, not cases.
+  if(case_name MATCHES "\\.include\\.yaml$")
+    continue()
+  endif()
   # Cases with a time loop run two steps; the others are meshed.
   file(STRINGS ${case_file} time_section REGEX "^time:")
   if(time_section)
@@ -65,3 +69,9 @@ set_tests_properties(turbulence PROPERTIES LABELS "verification" ENVIRONMENT "${
 add_test(NAME turbulence-long COMMAND ${OVERSEA_PYTHON} -m unittest -v test_turbulence_long
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(turbulence-long PROPERTIES LABELS "long" ENVIRONMENT "${cli_env}" TIMEOUT 3600)
+
+# Fast mode (issue 8): the rising runs S1, S8, S9 against the seed's findings,
+# the turning circle and zig-zag, and bad input.
+add_test(NAME manoeuvres COMMAND ${OVERSEA_PYTHON} -m unittest -v test_manoeuvre
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(manoeuvres PROPERTIES LABELS "verification" ENVIRONMENT "${cli_env}" TIMEOUT 600)

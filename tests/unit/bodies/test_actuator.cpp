@@ -148,5 +148,19 @@ TEST(ActuatedCommand, FollowsTheScheduleAsAPureFunctionOfTime) {
   EXPECT_THROW(late.value(19), InputError);
 }
 
+TEST(ActuatedCommand, CommandsIssuedAsItRunsEqualAScheduleKnownBefore) {
+  const ActuatorOptions o = stern_plane_actuator(5 * deg);
+  const ActuatedCommand planned(o, CommandSchedule(0, {{1, -20 * deg}, {4.5, 3 * deg}}), 0);
+  ActuatedCommand sampled(o, CommandSchedule(0), 0);
+  // An autopilot sampling every 0.5 s, repeating its order: repeats add nothing.
+  for (Real t = 0; t < 8; t += 0.5) {
+    sampled.command(t, t < 1 ? 0 : t < 4.5 ? -20 * deg : 3 * deg);
+    EXPECT_EQ(sampled.value(t + 0.25), planned.value(t + 0.25)) << t;
+    EXPECT_EQ(sampled.rate(t + 0.25), planned.rate(t + 0.25)) << t;
+  }
+  EXPECT_EQ(sampled.target(), 3 * deg);
+  EXPECT_THROW(sampled.command(4, 0), InputError);  // before the last command (4.5 s)
+}
+
 }  // namespace
 }  // namespace oversea

@@ -237,6 +237,28 @@ TEST(CoefficientHydrodynamics, ScalesFromSuboffTo70Metres) {
               big.derivatives(state(l2, u2).velocity).damping(2, 2));
 }
 
+TEST(CoefficientHydrodynamics, RollOrientationDerivativeIsTheSailsLinearTerm) {
+  // Only K'_v: K' = K'_v u' v' with v' = −sin Θ sin Φ, so ∂K'/∂Φ at Φ = 0 is
+  // −K'_v sin Θ cos Θ — positive (destabilising) for the sail's K'_v < 0.
+  CoefficientHydrodynamicsOptions o;
+  o.length = 70;
+  o.coefficients = {{"K_v", -0.000697}};
+  const CoefficientHydrodynamics model(o);
+  for (const Real theta : {0.0, 0.2, 0.4}) {
+    EXPECT_NEAR(model.roll_orientation_derivative(theta),
+                0.000697 * std::sin(theta) * std::cos(theta), 1e-11)
+        << theta;
+  }
+  // A rising boat rolled by φ meets the cross-flow at Φ = φ.
+  const FlowAngles a = flow_angles(translation_direction(0.3, 0.05));
+  EXPECT_NEAR(a.incidence, 0.3, 1e-15);
+  EXPECT_NEAR(a.orientation, 0.05, 1e-15);
+  Vec6 rising = Vec6::Zero();
+  rising << 5, 0, -1, 0, 0, 0;
+  EXPECT_EQ(flow_angles(rising).orientation, 0);
+  EXPECT_NEAR(flow_angles(rising).incidence, std::atan(0.2), 1e-15);
+}
+
 TEST(CoefficientHydrodynamics, RejectsUnknownNamesWithSuggestion) {
   CoefficientHydrodynamicsOptions o = suboff_options();
   o.coefficients["Z_wdott"] = 1;

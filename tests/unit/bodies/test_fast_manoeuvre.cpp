@@ -12,6 +12,7 @@
 
 #include "BodyTestSupport.hpp"
 #include "bodies/FastManoeuvre.hpp"
+#include "core/Error.hpp"
 
 namespace oversea {
 namespace {
@@ -294,6 +295,77 @@ TEST(FastManoeuvre, CorrectorConvergence) {
               wild[39] / wild[4], tame[39] / tame[4]);
   EXPECT_GT(wild[39], 10 * wild[4]);
   EXPECT_LT(tame[39], 1e-3 * tame[4]);
+}
+
+TEST(FastManoeuvre, RollStabilityAtTheStartIsTheHandFormula) {
+  // Level at 3 m/s: no cross-flow, so ∂K'/∂Φ = 0, U_S = +∞ and 5.5 reduces
+  // to φ_E = K_P / (BG·B) (lateral CG 0).
+  const FastManoeuvre sub(rising_s1(), 0, initial_state());
+  const RollStabilityReport r = sub.roll_stability();
+  const MassProperties& m = sub.ballast().mass_properties(0);
+  const Real bg = m.centre_of_gravity.z() - m.centre_of_buoyancy.z();
+  EXPECT_EQ(r.dK_dPhi, 0);
+  EXPECT_TRUE(std::isinf(r.index));
+  EXPECT_NEAR(r.margin, m.buoyancy() * bg, 1e-6 * m.buoyancy() * bg);
+  EXPECT_NE(r.propeller_torque, 0);
+  EXPECT_NEAR(r.equilibrium_roll, r.propeller_torque / (bg * m.buoyancy()), 1e-12);
+}
+
+TEST(FastManoeuvre, RollStabilityMarginAndIndexAgreeInSignDuringTheRise) {
+  FastManoeuvre sub(rising_s1(), 0, initial_state());
+  int unstable = 0;
+  for (int i = 0; i < 420; ++i) {
+    sub.step(0.1);
+    const RollStabilityReport r = sub.roll_stability();
+    EXPECT_EQ(r.margin > 0, r.index > 0) << sub.time();
+    EXPECT_GE(r.dK_dPhi, 0);  // the sail's K'_v < 0 destabilises
+    unstable += r.index < 0;
+  }
+  std::printf("unstable in roll for %d of 420 steps with SUBOFF's own sail\n", unstable);
+}
+
+TEST(FastManoeuvre, AutopilotHoldsAnOrderedPitch) {
+  FastManoeuvreOptions o = rising_s1();
+  o.ballast.blow_start_time = INFINITY;  // no blowing
+  o.stern_planes = CommandSchedule(0);
+  o.commanded_speed = CommandSchedule(3);
+  AutopilotOptions a;
+  a.pitch = {4.0, 0.1, 30.0};
+  o.autopilot = a;
+  o.autopilot_orders = {{5.0, AutopilotOrder::Kind::pitch, 8 * deg}};
+  FastManoeuvre sub(o, 0, initial_state());
+  for (int i = 0; i < 1200; ++i)
+    sub.step(0.1);
+  EXPECT_NEAR(sub.state().euler().pitch, 8 * deg, 0.3 * deg);
+  EXPECT_LT(sub.deflections(sub.time()).stern_planes, 0);  // bow-up planes hold it
+  // A schedule that still commands the planes after the autopilot takes them is refused.
+  o.stern_planes = CommandSchedule(0, {{10, 0.1}});
+  EXPECT_THROW(FastManoeuvre(o, 0, initial_state()), InputError);
+}
+
+TEST(FastManoeuvre, ZigZagReversesThePlanesAtTheSwitchPitch) {
+  FastManoeuvreOptions o = rising_s1();
+  o.ballast.blow_start_time = INFINITY;
+  o.stern_planes = CommandSchedule(0);
+  o.commanded_speed = CommandSchedule(6);
+  o.zig_zag = ZigZagOptions{10 * deg, 5 * deg, 2.0, -1};
+  BodyState s = initial_state();
+  s.velocity(0) = 6;
+  FastManoeuvre sub(o, 0, s);
+  Real pitch_at_switch = 0;
+  std::size_t switches = 0;
+  for (int i = 0; i < 1200 && switches < 2; ++i) {
+    sub.step(0.05);
+    if (sub.zig_zag_switch_times().size() > switches) {
+      switches = sub.zig_zag_switch_times().size();
+      if (switches == 1)
+        pitch_at_switch = sub.state().euler().pitch;
+    }
+  }
+  ASSERT_EQ(switches, 2u);
+  // The rule samples at step starts: the first reversal within a step of +5°.
+  EXPECT_NEAR(pitch_at_switch, 5 * deg, 0.2 * deg);
+  EXPECT_GT(sub.deflections(sub.time()).stern_planes, -10 * deg);  // planes reversed twice
 }
 
 }  // namespace

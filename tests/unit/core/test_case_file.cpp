@@ -467,6 +467,53 @@ TEST(CaseDocument, LoadReadsAFileAndNamesItInMessages) {
             file.string() + ":2:7: time.dt: value -1 is out of range; expected > 0");
 }
 
+// --- includes ------------------------------------------------------------------
+
+TEST(CaseIncludes, IncludedKeysAreDefaultsTheCaseAndOverridesWin) {
+  const TemporaryDirectory directory;
+  std::ofstream(directory.path() / "boat.yaml")
+      << lines({"boat:", "  mass: 2.0e6", "  length: 70", "  fins: [1, 2]", "time: {dt: 0.1}"});
+  const std::filesystem::path file = directory.path() / "case.yaml";
+  std::ofstream(file) << lines({"include: boat.yaml", "boat:", "  length: 60", "  fins: [3]"});
+  const CaseDocument document = CaseDocument::load(file, {"boat.mass=1.5e6"});
+  const CaseSection boat = document.root().section("boat");
+  EXPECT_DOUBLE_EQ(boat.required<double>("length"), 60);   // the case's own value
+  EXPECT_DOUBLE_EQ(boat.required<double>("mass"), 1.5e6);  // override of an included key
+  EXPECT_EQ(boat.required<std::vector<int>>("fins"), std::vector<int>{3});  // lists whole
+  EXPECT_DOUBLE_EQ(document.root().section("time").required<double>("dt"), 0.1);
+  EXPECT_FALSE(document.root().has("include"));
+  // The effective case holds the merged keys and reads back alike.
+  const CaseSection again = CaseDocument::parse(document.dump(), "x.yaml").root();
+  EXPECT_DOUBLE_EQ(again.section("time").required<double>("dt"), 0.1);
+}
+
+TEST(CaseIncludes, MessagesNameTheIncludedFileAndLine) {
+  const TemporaryDirectory directory;
+  const std::filesystem::path boat = directory.path() / "boat.yaml";
+  std::ofstream(boat) << lines({"boat:", "  mass: -1"});
+  const std::filesystem::path file = directory.path() / "case.yaml";
+  std::ofstream(file) << lines({"include: [boat.yaml]"});
+  const CaseSection b = CaseDocument::load(file).root().section("boat");
+  EXPECT_EQ(input_error([&] { b.required<double>("mass", Range::positive()); }),
+            boat.string() + ":2:9: boat.mass: value -1 is out of range; expected > 0");
+}
+
+TEST(CaseIncludes, MissingFileAndCycleAreErrors) {
+  const TemporaryDirectory directory;
+  const std::filesystem::path file = directory.path() / "case.yaml";
+  std::ofstream(file) << lines({"include: none.yaml"});
+  EXPECT_EQ(input_error([&] { CaseDocument::load(file); }),
+            file.string() + ":1:1: include: no file '" + (directory.path() / "none.yaml").string() +
+                "' (names are relative to the including file)");
+  std::ofstream(directory.path() / "a.yaml") << lines({"include: case.yaml"});
+  std::ofstream(file) << lines({"include: a.yaml"});
+  EXPECT_NE(input_error([&] { CaseDocument::load(file); }).find("includes itself"),
+            std::string::npos);
+  std::ofstream(file) << lines({"include: {a: 1}"});
+  EXPECT_NE(input_error([&] { CaseDocument::load(file); }).find("expected a file name"),
+            std::string::npos);
+}
+
 // --- overrides -----------------------------------------------------------------
 
 TEST(CaseOverrides, SetsAScalarAndAList) {

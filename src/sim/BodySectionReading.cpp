@@ -1,0 +1,88 @@
+#include "sim/BodySectionReading.hpp"
+
+#include <algorithm>
+#include <array>
+
+#include "bodies/SpheroidAddedMass.hpp"
+#include "core/Error.hpp"
+
+namespace oversea {
+
+Vec6 read_six(const CaseSection& s, const std::string& key, const Vec6& fallback) {
+  if (!s.has(key))
+    return fallback;
+  const auto v = s.required<std::vector<double>>(key);
+  if (v.size() != 6) {
+    throw InputError(s.where(key) + ": " + s.path() + "." + key + ": expected six numbers, got " +
+                     std::to_string(v.size()));
+  }
+  Vec6 out;
+  for (int k = 0; k < 6; ++k)
+    out[k] = v[static_cast<std::size_t>(k)];
+  return out;
+}
+
+MassProperties read_mass_properties(const CaseSection& b, Real density) {
+  MassProperties m;
+  m.mass = b.required<double>("mass");
+  m.centre_of_gravity = b.optional<Vec3>("centre_of_gravity", Vec3::Zero());
+  const Vec3 inertia = b.required<Vec3>("inertia");
+  m.inertia = inertia.asDiagonal();
+  m.volume = b.optional<double>("volume", 0.0, Range::non_negative());
+  m.centre_of_buoyancy = b.optional<Vec3>("centre_of_buoyancy", m.centre_of_gravity);
+  m.gravity = b.optional<double>("gravity", 9.80665, Range::non_negative());
+  m.density = density;
+  return m;
+}
+
+DofMask read_free_dofs(const CaseSection& b) {
+  const auto free = b.optional<std::vector<std::string>>(
+      "free", {"surge", "sway", "heave", "roll", "pitch", "yaw"});
+  std::array<bool, 6> mask{};
+  for (const std::string& d : free) {
+    const auto& all = dof_names();
+    const auto it = std::find(all.begin(), all.end(), d);
+    if (it == all.end()) {
+      throw InputError(b.where("free") + ": " + b.path() + ".free: unknown degree of freedom '" +
+                       d + "'; valid: surge, sway, heave, roll, pitch, yaw");
+    }
+    mask[static_cast<std::size_t>(it - all.begin())] = true;
+  }
+  return DofMask(mask);
+}
+
+void read_integrator_options(const CaseSection& b, Real density, const std::string& body,
+                             IntegratorOptions& o, int* fluid_iterations) {
+  if (auto s = b.optional_section("integrator")) {
+    o.corrector = s->choice("corrector", corrector_names(), o.corrector);
+    const Real gamma =
+        s->optional<double>("relaxation", o.fixed_point.relaxation, Range::between(0.0, 1.0));
+    o.fixed_point.relaxation = o.fixed_point.initial_relaxation = gamma;
+    o.min_correctors = s->optional<int>("min_correctors", o.min_correctors, Range::at_least(1));
+    o.max_correctors = s->optional<int>("max_correctors", o.max_correctors, Range::at_least(1));
+    if (fluid_iterations) {
+      *fluid_iterations =
+          s->optional<int>("fluid_iterations", *fluid_iterations, Range::at_least(1));
+    }
+    o.position_tolerance =
+        s->optional<double>("position_tolerance", o.position_tolerance, Range::positive());
+    o.angle_tolerance =
+        s->optional<double>("angle_tolerance", o.angle_tolerance, Range::positive());
+    if (s->has("added_mass"))
+      o.newton_derivatives.added_mass = read_six(*s, "added_mass", Vec6::Zero()).asDiagonal();
+    if (auto e = s->optional_section("equivalent_spheroid")) {
+      o.newton_derivatives = equivalent_spheroid_derivatives(
+          e->required<double>("length", Range::positive()),
+          e->required<double>("diameter", Range::positive()), density);
+      e->finish();
+    }
+    s->finish();
+  }
+  try {
+    o.validate(body);
+  } catch (const InputError& e) {
+    throw InputError(b.where() + ": " + b.path() + ".integrator: " + e.what());
+  }
+}
+
+}  // namespace oversea

@@ -1,0 +1,33 @@
+#pragma once
+// Readers of the parts of a body's case section that CFD bodies (`bodies:`)
+// and fast-mode submarines (`submarine:`) share: mass properties, free
+// degrees of freedom, the BDF2 integrator's options, six-number vectors.
+
+#include <string>
+
+#include "bodies/DofMask.hpp"
+#include "bodies/IntegratorOptions.hpp"
+#include "bodies/MassProperties.hpp"
+#include "core/CaseSection.hpp"
+
+namespace oversea {
+
+/// `key: [a, b, c, d, e, f]` of section `s`, or `fallback` if absent
+/// (InputError naming the key unless six numbers).
+Vec6 read_six(const CaseSection& s, const std::string& key, const Vec6& fallback);
+
+/// mass, centre_of_gravity, inertia [Ix, Iy, Iz] about the origin, volume,
+/// centre_of_buoyancy (default: the CG), gravity; ρ from the fluid. Not
+/// validated: the caller does, with its body's name.
+MassProperties read_mass_properties(const CaseSection& s, Real density);
+
+/// `free: [surge, …]` (default all six).
+DofMask read_free_dofs(const CaseSection& s);
+
+/// The optional `integrator:` section of `s` into `options` (and the flow
+/// iterations between correctors into `fluid_iterations`, if given), then
+/// validated for `body`.
+void read_integrator_options(const CaseSection& s, Real density, const std::string& body,
+                             IntegratorOptions& options, int* fluid_iterations);
+
+}  // namespace oversea
