@@ -147,6 +147,9 @@ RollStabilityReport FastManoeuvre::roll_stability() const {
       equilibrium_roll(r.propeller_torque, lateral, weight,
                        0.5 * rho * length * length * length * speed * speed * r.dK_dPhi,
                        p.centre_of_buoyancy.z() - p.centre_of_gravity.z(), buoyancy);
+  // 5.5 is a small-angle formula that diverges at the stability limit.
+  if (std::abs(r.equilibrium_roll) > std::numbers::pi / 2)
+    r.equilibrium_roll = std::numeric_limits<Real>::quiet_NaN();
   return r;
 }
 

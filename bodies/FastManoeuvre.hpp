@@ -45,7 +45,7 @@ struct RollStabilityReport {
   Real dK_dPhi = 0;           ///< ∂K'/∂Φ at Φ = 0 and the current incidence [1/rad]
   Real margin = 0;            ///< B·BG·cos θ − ½ρL³U²·∂K'/∂Φ [N m/rad], < 0 unstable
   Real index = 0;             ///< U_S [m/s] (5.3), < 0 unstable
-  Real equilibrium_roll = 0;  ///< φ_E [rad] (5.5); NaN when no stable equilibrium
+  Real equilibrium_roll = 0;  ///< φ_E [rad] (5.5); NaN when no stable equilibrium or beyond ±90°
   Real propeller_torque = 0;  ///< K_P [N m]
 };
 

@@ -1,11 +1,12 @@
 name: turning-circle
 description: >
   Turning circle in fast mode at 6 m/s and 100 m: rudder 25 deg from t = 10 s
-  and held, depth kept by the autopilot through the stern planes; two full
-  turns, for the advance, transfer, tactical and steady turning diameters.
+  and held, depth kept by the autopilot through the stern planes; 250 s
+  (about three turns), for the advance, transfer, tactical and steady
+  turning diameters.
 include: str-like-submarine.include.yaml
 hydrodynamics: coefficients
-time: {dt: 0.05, steps: 14000}
+time: {dt: 0.05, steps: 5000}
 initial:
   position: [0, 0, 100]
   roll: equilibrium

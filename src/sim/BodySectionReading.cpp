@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 
+#include "bodies/CoefficientTable.hpp"
 #include "bodies/SpheroidAddedMass.hpp"
 #include "core/Error.hpp"
 
@@ -51,6 +52,48 @@ DofMask read_free_dofs(const CaseSection& b) {
   return DofMask(mask);
 }
 
+CoefficientHydrodynamicsOptions read_coefficient_model(const CaseSection& c, Real length,
+                                                       Real density,
+                                                       const std::filesystem::path& directory) {
+  CoefficientHydrodynamicsOptions h;
+  h.length = length;
+  h.density = density;
+  const std::vector<std::string> names = coefficient_names();
+  if (c.has("table")) {
+    const std::filesystem::path table = directory / c.required<std::string>("table");
+    const std::string vertical = c.required<std::string>("configuration");
+    const std::string horizontal = c.optional<std::string>("horizontal_configuration", vertical);
+    try {
+      for (const std::string& configuration : {vertical, horizontal}) {
+        const CoefficientTable t = CoefficientTable::read_file(table.string(), configuration);
+        for (const auto& [name, value] : t.subset(names))
+          h.coefficients.emplace(name, value);  // the vertical plane's first
+      }
+    } catch (const InputError& e) {
+      throw InputError(c.where("table") + ": " + c.path() + ".table: " + e.what());
+    }
+  } else if (c.has("configuration")) {
+    throw InputError(c.where("configuration") + ": " + c.path() +
+                     ".configuration: names rows of a coefficient table; give table: too");
+  }
+  if (c.optional<bool>("mirror_horizontal_plane", false))
+    h.coefficients = with_mirrored_horizontal_plane(h.coefficients);
+  if (auto values = c.optional_section("values")) {
+    for (const std::string& name : names) {
+      if (values->has(name))
+        h.coefficients[name] = values->required<double>(name);
+    }
+    values->finish();
+  }
+  c.finish();
+  try {
+    h.validate();
+  } catch (const InputError& e) {
+    throw InputError(c.where() + ": " + c.path() + ": " + e.what());
+  }
+  return h;
+}
+
 void read_integrator_options(const CaseSection& b, Real density, const std::string& body,
                              IntegratorOptions& o, int* fluid_iterations) {
   if (auto s = b.optional_section("integrator")) {
@@ -68,8 +111,26 @@ void read_integrator_options(const CaseSection& b, Real density, const std::stri
         s->optional<double>("position_tolerance", o.position_tolerance, Range::positive());
     o.angle_tolerance =
         s->optional<double>("angle_tolerance", o.angle_tolerance, Range::positive());
+    if (s->has("added_mass") + s->has("equivalent_spheroid") + s->has("coefficient_jacobian") > 1) {
+      throw InputError(s->where() + ": " + s->path() +
+                       ": give one of added_mass, equivalent_spheroid or coefficient_jacobian "
+                       "for Newton's Jacobian");
+    }
     if (s->has("added_mass"))
       o.newton_derivatives.added_mass = read_six(*s, "added_mass", Vec6::Zero()).asDiagonal();
+    if (auto j = s->optional_section("coefficient_jacobian")) {
+      // The coefficient model's added mass and its damping at straight-ahead
+      // motion at `speed` (seed 3.1.3.2: the CFD runs' Jacobian).
+      const Real length = j->required<double>("length", Range::positive());
+      const Real speed = j->required<double>("speed", Range::non_negative());
+      const CoefficientHydrodynamics model(
+          read_coefficient_model(j->section("coefficients"), length, density,
+                                 std::filesystem::path(b.file()).parent_path()));
+      Vec6 ahead = Vec6::Zero();
+      ahead(0) = speed;
+      o.newton_derivatives = model.derivatives(ahead);
+      j->finish();
+    }
     if (auto e = s->optional_section("equivalent_spheroid")) {
       o.newton_derivatives = equivalent_spheroid_derivatives(
           e->required<double>("length", Range::positive()),

@@ -145,6 +145,29 @@ std::vector<std::vector<ComponentGrid>> refined_levels(const CaseDocument& doc,
   return out;
 }
 
+// What every run does first: the log file, the effective case, the banner,
+// and the summary's first keys (status "running" until it ends).
+Json start_run(Mode mode, const CaseDocument& doc, const CaseHeader& header,
+               const std::string& case_label, const OutputDirectory& out, const Communicator& comm,
+               Log& log) {
+  if (comm.rank() == 0) {
+    log.open_file(out.log());
+    write_file_atomically(out.effective_case(), doc.dump());
+  }
+  log_banner(log, comm, mode, case_label);
+  log.info("case '" + header.name + "'" +
+           (header.description.empty() ? "" : ": " + header.description));
+  log.info("output directory " + out.root().string());
+  Json summary = Json::object();
+  summary["oversea_version"] = oversea_version();
+  summary["command"] = mode_name(mode);
+  summary["case"] = header.name;
+  summary["case_file"] = case_label;
+  summary["ranks"] = comm.size();
+  summary["status"] = "running";
+  return summary;
+}
+
 // A fast-mode case: one submarine, coefficient loads, no grids (issue 8).
 // Its outputs are a CFD run's: log, effective case, history, summary, VTK.
 int execute_manoeuvre(Mode mode, const CaseDocument& doc, const CaseHeader& header,
@@ -173,19 +196,7 @@ int execute_manoeuvre(Mode mode, const CaseDocument& doc, const CaseHeader& head
   const OutputDirectory out(out_path, comm.rank() == 0);
   if (comm.rank() != 0)
     return 0;  // one body, no flow: rank 0 does it all
-  log.open_file(out.log());
-  write_file_atomically(out.effective_case(), doc.dump());
-  log_banner(log, comm, mode, case_label);
-  log.info("case '" + header.name + "'" +
-           (header.description.empty() ? "" : ": " + header.description));
-  log.info("output directory " + out.root().string());
-  Json summary = Json::object();
-  summary["oversea_version"] = oversea_version();
-  summary["command"] = mode_name(mode);
-  summary["case"] = header.name;
-  summary["case_file"] = case_label;
-  summary["ranks"] = comm.size();
-  summary["status"] = "running";
+  Json summary = start_run(mode, doc, header, case_label, out, comm, log);
   summary["solver"] = "none: fast mode, loads from the coefficient model";
   summary["cells_total"] = 0;
   try {
@@ -239,22 +250,7 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       args.out ? *args.out : std::filesystem::path("out") / header.name;
   const OutputDirectory out(out_path, comm.rank() == 0);
   comm.barrier();
-  if (comm.rank() == 0) {
-    log.open_file(out.log());
-    write_file_atomically(out.effective_case(), doc.dump());
-  }
-  log_banner(log, comm, mode, case_label);
-  log.info("case '" + header.name + "'" +
-           (header.description.empty() ? "" : ": " + header.description));
-  log.info("output directory " + out.root().string());
-
-  Json summary = Json::object();
-  summary["oversea_version"] = oversea_version();
-  summary["command"] = mode_name(mode);
-  summary["case"] = header.name;
-  summary["case_file"] = case_label;
-  summary["ranks"] = comm.size();
-  summary["status"] = "running";
+  Json summary = start_run(mode, doc, header, case_label, out, comm, log);
   try {
     {
       // Bodies that start in contact: before the assembly, which would

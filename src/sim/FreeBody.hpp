@@ -32,6 +32,9 @@
 //         angle_tolerance: 1.0e-4
 //         added_mass: [m11 .. m66] # diagonal of Newton's added-mass estimate
 //         # or equivalent_spheroid: {length, diameter}
+//         # or coefficient_jacobian: {length, speed, coefficients: {table,
+//         #    configuration, values: {...}}}  (the coefficient model's added
+//         #    mass and its damping straight ahead at speed, as the seed's CFD runs)
 
 #include <optional>
 #include <string>

@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "bodies/Attitude.hpp"
-#include "bodies/CoefficientTable.hpp"
 #include "core/Error.hpp"
 #include "sim/BodySectionReading.hpp"
 
@@ -23,44 +22,6 @@ void validated(const CaseSection& s, Validate&& validate) {
   } catch (const InputError& e) {
     throw InputError(s.where() + ": " + s.path() + ": " + e.what());
   }
-}
-
-CoefficientHydrodynamicsOptions read_coefficients(const CaseSection& sub, Real length, Real density,
-                                                  const std::filesystem::path& directory) {
-  CoefficientHydrodynamicsOptions h;
-  h.length = length;
-  h.density = density;
-  const CaseSection c = sub.section("coefficients");
-  const std::vector<std::string> names = coefficient_names();
-  if (c.has("table")) {
-    const std::filesystem::path table = directory / c.required<std::string>("table");
-    const std::string vertical = c.required<std::string>("configuration");
-    const std::string horizontal = c.optional<std::string>("horizontal_configuration", vertical);
-    try {
-      for (const std::string& configuration : {vertical, horizontal}) {
-        const CoefficientTable t = CoefficientTable::read_file(table.string(), configuration);
-        for (const auto& [name, value] : t.subset(names))
-          h.coefficients.emplace(name, value);  // the vertical plane's first
-      }
-    } catch (const InputError& e) {
-      throw InputError(c.where("table") + ": " + c.path() + ".table: " + e.what());
-    }
-  } else if (c.has("configuration")) {
-    throw InputError(c.where("configuration") + ": " + c.path() +
-                     ".configuration: names rows of a coefficient table; give table: too");
-  }
-  if (c.optional<bool>("mirror_horizontal_plane", false))
-    h.coefficients = with_mirrored_horizontal_plane(h.coefficients);
-  if (auto values = c.optional_section("values")) {
-    for (const std::string& name : names) {
-      if (values->has(name))
-        h.coefficients[name] = values->required<double>(name);
-    }
-    values->finish();
-  }
-  c.finish();
-  validated(c, [&] { h.validate(); });
-  return h;
 }
 
 ControlSurfaceOptions read_control_surfaces(const CaseSection& sub, Real length, Real density) {
@@ -284,7 +245,8 @@ ManoeuvreCase read_manoeuvre_case(const CaseSection& root,
   o.name = sub.optional<std::string>("name", "submarine");
   const Real length = sub.required<double>("length", Range::positive());
   const Real density = sub.optional<double>("density", 1025.0, Range::positive());
-  o.hydrodynamics = read_coefficients(sub, length, density, case_directory);
+  o.hydrodynamics =
+      read_coefficient_model(sub.section("coefficients"), length, density, case_directory);
   o.control_surfaces = read_control_surfaces(sub, length, density);
   o.propeller = read_propeller(sub, density);
   o.ballast = read_ballast(sub, density);

@@ -1,7 +1,9 @@
 #include "sim/ManoeuvreRun.hpp"
 
+#include <charconv>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <sstream>
@@ -72,7 +74,18 @@ std::string history_header(const std::string& n) {
   return h.str();
 }
 
-void write_row(std::ostringstream& rows, FastManoeuvre& fm, const CorrectorReport& report) {
+/// Appends `x` (the shortest text that reads back exactly) and a separator:
+/// with streams, formatting the history was a quarter of a step's cost, and
+/// to_chars with a precision goes through printf in libstdc++.
+void append(std::string& out, Real x, char separator = ',') {
+  char buffer[32];
+  const auto r = std::to_chars(buffer, buffer + sizeof buffer, x);
+  out.append(buffer, r.ptr);
+  out.push_back(separator);
+}
+
+void write_row(std::string& rows, FastManoeuvre& fm, const CorrectorReport& report,
+               const RollStabilityReport& r) {
   const BodyState& s = fm.state();
   const Real t = fm.time();
   const EulerAngles e = s.euler();
@@ -81,26 +94,49 @@ void write_row(std::ostringstream& rows, FastManoeuvre& fm, const CorrectorRepor
   const FlowAngles a = flow_angles(s.velocity);
   const ControlDeflections d = fm.deflections(t);
   const MassProperties& m = fm.body().integrator().mass_properties();
-  const RollStabilityReport r = fm.roll_stability();
   const Real increment = std::max(report.position_increment, report.angle_increment);
-  rows << t;
-  for (Real v : {s.position.x(), s.position.y(), s.position.z(), vi.x(), vi.y(), vi.z(),
-                 e.yaw / degree, e.pitch / degree, e.roll / degree})
-    rows << ',' << v;
-  for (int k = 0; k < 6; ++k)
-    rows << ',' << load(k);
-  rows << ',' << report.iteration << ',' << increment;
-  for (int k = 0; k < 3; ++k)
-    rows << ',' << s.velocity(k);
-  for (int k = 3; k < 6; ++k)
-    rows << ',' << s.velocity(k) / degree;
-  for (Real v :
-       {a.incidence / degree, a.orientation / degree, d.stern_planes / degree, d.rudder / degree,
-        d.bow_planes / degree, fm.commanded_speed(t), fm.propeller_revolutions(t),
-        r.propeller_torque, m.mass, m.centre_of_gravity.x(), m.centre_of_gravity.y(),
-        m.centre_of_gravity.z(), r.dK_dPhi, r.margin, r.index, r.equilibrium_roll / degree})
-    rows << ',' << v;
-  rows << '\n';
+  const Real columns[] = {t,
+                          s.position.x(),
+                          s.position.y(),
+                          s.position.z(),
+                          vi.x(),
+                          vi.y(),
+                          vi.z(),
+                          e.yaw / degree,
+                          e.pitch / degree,
+                          e.roll / degree,
+                          load(0),
+                          load(1),
+                          load(2),
+                          load(3),
+                          load(4),
+                          load(5),
+                          static_cast<Real>(report.iteration),
+                          increment,
+                          s.velocity(0),
+                          s.velocity(1),
+                          s.velocity(2),
+                          s.velocity(3) / degree,
+                          s.velocity(4) / degree,
+                          s.velocity(5) / degree,
+                          a.incidence / degree,
+                          a.orientation / degree,
+                          d.stern_planes / degree,
+                          d.rudder / degree,
+                          d.bow_planes / degree,
+                          fm.commanded_speed(t),
+                          fm.propeller_revolutions(t),
+                          r.propeller_torque,
+                          m.mass,
+                          m.centre_of_gravity.x(),
+                          m.centre_of_gravity.y(),
+                          m.centre_of_gravity.z(),
+                          r.dK_dPhi,
+                          r.margin,
+                          r.index,
+                          r.equilibrium_roll / degree};
+  for (std::size_t k = 0; k < std::size(columns); ++k)
+    append(rows, columns[k], k + 1 < std::size(columns) ? ',' : '\n');
 }
 
 bool finite_state(const BodyState& s) {
@@ -242,9 +278,10 @@ Json run_manoeuvre(const ManoeuvreCase& mc, const OutputDirectory& out, bool wri
            mc.options.integrator.corrector + " corrector, dt " + std::to_string(mc.dt) + " s, " +
            std::to_string(mc.steps) + " steps");
   const std::string header = history_header(name);
-  std::ostringstream rows;
-  rows.precision(10);
-  write_row(rows, fm, CorrectorReport{});
+  std::string rows;
+  rows.reserve(static_cast<std::size_t>(mc.steps + 1) * 640);
+  RollStabilityReport stability = fm.roll_stability();
+  write_row(rows, fm, CorrectorReport{}, stability);
   std::vector<Sample> samples;
   Real yaw_unwrapped = initial.euler().yaw;
   auto sample = [&] {
@@ -253,7 +290,7 @@ Json run_manoeuvre(const ManoeuvreCase& mc, const OutputDirectory& out, bool wri
     if (!samples.empty())
       yaw_unwrapped += std::remainder(e.yaw - samples.back().yaw_unwrapped, 2 * std::numbers::pi);
     samples.push_back({fm.time(), s.position, yaw_unwrapped, e.pitch, e.roll,
-                       s.velocity.head<3>().norm(), fm.roll_stability().margin});
+                       s.velocity.head<3>().norm(), stability.margin});
   };
   sample();
 
@@ -274,7 +311,7 @@ Json run_manoeuvre(const ManoeuvreCase& mc, const OutputDirectory& out, bool wri
       failure = e.what();
     }
     if (!failure.empty()) {
-      write_file_atomically(out.root() / "history.csv", header + rows.str());
+      write_file_atomically(out.root() / "history.csv", header + rows);
       std::ostringstream msg;
       msg << "manoeuvre: step " << step << " (t = " << (step - 1) * mc.dt + mc.dt << " s) of '"
           << name << "' failed: " << failure << " (the " << mc.options.integrator.corrector
@@ -284,13 +321,14 @@ Json run_manoeuvre(const ManoeuvreCase& mc, const OutputDirectory& out, bool wri
     ++steps_done;
     corrector_total += report.iteration;
     unconverged += report.converged ? 0 : 1;
-    write_row(rows, fm, report);
+    stability = fm.roll_stability();
+    write_row(rows, fm, report, stability);
     const Sample previous = samples.back();
     sample();
     const Sample& now = samples.back();
     max_pitch = std::max(max_pitch, std::abs(now.pitch));
     max_roll = std::max(max_roll, std::abs(now.roll));
-    min_index = std::min(min_index, fm.roll_stability().index);
+    min_index = std::min(min_index, stability.index);
     if (std::isnan(instability_time) && previous.margin > 0 && now.margin <= 0)
       instability_time = crossing(previous.time, previous.margin, now.time, now.margin, 0);
     if (mc.kind == ManoeuvreKind::rising && now.position.z() <= mc.emergence_depth) {
@@ -306,7 +344,7 @@ Json run_manoeuvre(const ManoeuvreCase& mc, const OutputDirectory& out, bool wri
   }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  write_file_atomically(out.root() / "history.csv", header + rows.str());
+  write_file_atomically(out.root() / "history.csv", header + rows);
   if (write_vtk) {
     std::vector<Vec3> path;
     std::vector<int> step_index;

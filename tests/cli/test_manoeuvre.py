@@ -10,6 +10,8 @@ import json
 import math
 import pathlib
 import shutil
+import subprocess
+import sys
 import tempfile
 import unittest
 
@@ -63,6 +65,12 @@ class ManoeuvreTest(unittest.TestCase):
             self.assertLessEqual(t[first_negative - 1], f["instability_time_s"])
             self.assertGreaterEqual(t[first_negative], f["instability_time_s"])
             self.assertTrue((out / "vtk" / "trajectory.vtp").exists())
+            if name == "s8":
+                plot = subprocess.run([sys.executable, str(SOURCE / "post/plot_manoeuvre.py"), str(out)],
+                                      capture_output=True, text=True, timeout=120)
+                self.assertEqual(plot.returncode, 0, plot.stderr)
+                for png in ("manoeuvre.png", "trajectory.png"):
+                    self.assertGreater((out / "plots" / png).stat().st_size, 10000, png)
         roll = {k: abs(v["emergence_roll_deg"]) for k, v in m.items()}
         self.assertGreater(roll["s9"], roll["s8"])
         self.assertGreater(roll["s8"], roll["s1"])
