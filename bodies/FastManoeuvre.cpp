@@ -1,7 +1,7 @@
 #include "bodies/FastManoeuvre.hpp"
 
-#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "bodies/FlowAngles.hpp"
@@ -11,119 +11,17 @@
 
 namespace oversea {
 
-namespace {
-
-std::unique_ptr<BallastTanks> make_ballast(const BallastTanksOptions& options, Real time,
-                                           const BodyState& initial) {
-  auto ballast = std::make_unique<BallastTanks>(options);
-  const EulerAngles e = initial.euler();
-  ballast->update(time, initial.position, initial.inertial_velocity(), e.pitch,
-                  euler_rates(e, initial.velocity.tail<3>()).pitch);
-  return ballast;
-}
-
-/// InputError unless `schedule` has no tag at or after `from`, when a
-/// closed-loop controller takes its channel.
-void require_no_tags_after(const CommandSchedule& schedule, Real from, const std::string& channel,
-                           const std::string& controller) {
-  if (!schedule.tags().empty() && schedule.tags().back().time >= from) {
-    throw InputError("fast manoeuvre: the " + channel + " schedule has a command at t = " +
-                     std::to_string(schedule.tags().back().time) + " s, but the " + controller +
-                     " drives the " + channel + " from t = " + std::to_string(from) +
-                     " s; end the schedule before");
-  }
-}
-
-Real wrapped(Real angle) {
-  return std::remainder(angle, 2 * std::numbers::pi);
-}
-
-}  // namespace
-
 FastManoeuvre::FastManoeuvre(const FastManoeuvreOptions& options, Real start_time,
                              const BodyState& initial)
     : m_options(options),
       m_hydrodynamics(options.hydrodynamics),
-      m_controls(options.control_surfaces),
-      m_propeller(options.propeller),
-      m_stern_planes(options.stern_plane_actuator, options.stern_planes, start_time),
-      m_rudder(options.rudder_actuator, options.rudder, start_time),
-      m_bow_planes(options.bow_plane_actuator, options.bow_planes, start_time),
-      m_speed(options.speed_actuator, options.commanded_speed, start_time),
-      m_ballast(make_ballast(options.ballast, start_time, initial)),
-      m_body(options.name, m_ballast->schedule(), options.dof_mask, options.integrator) {
+      m_subsystems(std::make_unique<SubmarineSubsystems>(options.subsystems, options.name,
+                                                         start_time, initial)),
+      m_body(options.name, m_subsystems->mass_schedule(), options.dof_mask, options.integrator) {
   require_input(std::isfinite(options.jacobian_scale) && options.jacobian_scale > 0,
                 "fast manoeuvre: jacobian_scale must be positive, got " +
                     std::to_string(options.jacobian_scale));
   m_body.initialise(start_time, initial);
-  if (options.autopilot) {
-    m_autopilot.emplace(*options.autopilot);
-    const Real delay = options.autopilot->reaction_delay;
-    for (const AutopilotOrder& o : options.autopilot_orders) {
-      switch (o.kind) {
-        case AutopilotOrder::Kind::depth:
-          m_autopilot->order_depth(o.time, o.value);
-          m_autopilot_planes_from = std::min(m_autopilot_planes_from, o.time + delay);
-          break;
-        case AutopilotOrder::Kind::pitch:
-          m_autopilot->order_pitch(o.time, o.value);
-          m_autopilot_planes_from = std::min(m_autopilot_planes_from, o.time + delay);
-          break;
-        case AutopilotOrder::Kind::heading:
-          m_autopilot->order_heading(o.time, o.value);
-          m_autopilot_rudder_from = std::min(m_autopilot_rudder_from, o.time + delay);
-          break;
-      }
-    }
-    require_no_tags_after(options.stern_planes, m_autopilot_planes_from, "stern-plane",
-                          "autopilot");
-    require_no_tags_after(options.rudder, m_autopilot_rudder_from, "rudder", "autopilot");
-  } else {
-    require_input(options.autopilot_orders.empty(),
-                  "fast manoeuvre: autopilot orders were given but no autopilot");
-  }
-  if (options.zig_zag) {
-    m_zig_zag.emplace(*options.zig_zag);
-    const bool vertical = options.zig_zag_plane == ZigZagPlane::vertical;
-    const Real from = options.zig_zag->start_time;
-    require_no_tags_after(vertical ? options.stern_planes : options.rudder, from,
-                          vertical ? "stern-plane" : "rudder", "zig-zag");
-    require_input(vertical ? from < m_autopilot_planes_from : from < m_autopilot_rudder_from,
-                  "fast manoeuvre: the zig-zag and the autopilot would drive the same plane");
-  }
-}
-
-void FastManoeuvre::steer() {
-  const Real t = time();
-  const BodyState& s = state();
-  const EulerAngles e = s.euler();
-  const EulerAngles rates = euler_rates(e, s.velocity.tail<3>());
-  if (m_autopilot) {
-    const AutopilotMeasurement m{
-        s.position.z(), s.inertial_velocity().z(), e.pitch, rates.pitch, e.yaw, rates.yaw};
-    const AutopilotOutput out = m_autopilot->update(t, m);
-    if (t >= m_autopilot_planes_from)
-      m_stern_planes.command(t, out.stern_planes);
-    if (t >= m_autopilot_rudder_from)
-      m_rudder.command(t, out.rudder);
-  }
-  if (m_zig_zag && t >= m_zig_zag->options().start_time) {
-    if (!m_zig_zag_started)
-      m_zig_zag_heading0 = e.yaw;
-    m_zig_zag_started = true;
-    const bool vertical = m_options.zig_zag_plane == ZigZagPlane::vertical;
-    const Real command =
-        m_zig_zag->update(t, vertical ? e.pitch : wrapped(e.yaw - m_zig_zag_heading0));
-    (vertical ? m_stern_planes : m_rudder).command(t, command);
-  }
-}
-
-Real FastManoeuvre::propeller_revolutions(Real time) const {
-  return m_propeller.revolutions(commanded_speed(time));
-}
-
-Vec6 FastManoeuvre::propeller_load(Real time, const BodyState& state) const {
-  return m_propeller.load(state.velocity, commanded_speed(time));
 }
 
 RollStabilityReport FastManoeuvre::roll_stability() const {
@@ -153,24 +51,8 @@ RollStabilityReport FastManoeuvre::roll_stability() const {
   return r;
 }
 
-std::vector<Real> FastManoeuvre::zig_zag_switch_times() const {
-  return m_zig_zag ? m_zig_zag->switch_times() : std::vector<Real>{};
-}
-
-ControlDeflections FastManoeuvre::deflections(Real time) const {
-  return {m_stern_planes.value(time), m_rudder.value(time), m_bow_planes.value(time)};
-}
-
 Vec6 FastManoeuvre::load(Real time, const BodyState& state) const {
-  return m_hydrodynamics.load(state) + m_controls.load(state.velocity, deflections(time)) +
-         m_propeller.load(state.velocity, commanded_speed(time));
-}
-
-void FastManoeuvre::after_step() {
-  const BodyState& s = m_body.state();
-  const EulerAngles e = s.euler();
-  m_ballast->update(m_body.time(), s.position, s.inertial_velocity(), e.pitch,
-                    euler_rates(e, s.velocity.tail<3>()).pitch);
+  return m_hydrodynamics.load(state) + m_subsystems->load(time, state);
 }
 
 CorrectorReport FastManoeuvre::step(Real dt) {
@@ -185,12 +67,12 @@ CorrectorReport FastManoeuvre::step(Real dt) {
 
 Vec13 FastManoeuvre::state_rate(Real time, const Vec13& y) const {
   const BodyState s = unpack_state(y, Vec6::Zero());
-  const MassProperties p = m_ballast->mass_properties(time, s.position.z(), s.euler().pitch);
+  const BallastTanks* ballast = m_subsystems->ballast();
+  const MassProperties p = ballast ? ballast->mass_properties(time, s.position.z(), s.euler().pitch)
+                                   : m_options.subsystems.mass;
   const Mat6 mass_matrix = rigid_body_mass_matrix(p) + m_hydrodynamics.added_mass();
   // Everything but the added-mass term, which the mass matrix now carries.
-  const Vec6 external = m_hydrodynamics.velocity_load(s.velocity) +
-                        m_controls.load(s.velocity, deflections(time)) +
-                        m_propeller.load(s.velocity, commanded_speed(time));
+  const Vec6 external = m_hydrodynamics.velocity_load(s.velocity) + m_subsystems->load(time, s);
   Vec13 rate;
   rate.head<6>() =
       rigid_body_acceleration(mass_matrix, p, s.velocity, s.attitude, external, m_options.dof_mask);

@@ -86,11 +86,7 @@ CoefficientHydrodynamicsOptions read_coefficient_model(const CaseSection& c, Rea
     values->finish();
   }
   c.finish();
-  try {
-    h.validate();
-  } catch (const InputError& e) {
-    throw InputError(c.where() + ": " + c.path() + ": " + e.what());
-  }
+  validated(c, [&] { h.validate(); });
   return h;
 }
 

@@ -11,8 +11,20 @@
 #include "bodies/IntegratorOptions.hpp"
 #include "bodies/MassProperties.hpp"
 #include "core/CaseSection.hpp"
+#include "core/Error.hpp"
 
 namespace oversea {
+
+/// Runs `validate` (a bodies/ options check) and rethrows its InputError
+/// prefixed with the section's file:line and key path.
+template <class Validate>
+void validated(const CaseSection& s, Validate&& validate) {
+  try {
+    validate();
+  } catch (const InputError& e) {
+    throw InputError(s.where() + ": " + s.path() + ": " + e.what());
+  }
+}
 
 /// `key: [a, b, c, d, e, f]` of section `s`, or `fallback` if absent
 /// (InputError naming the key unless six numbers).

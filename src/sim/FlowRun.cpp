@@ -9,6 +9,7 @@
 #include "bodies/BodyTrajectory.hpp"
 #include "bodies/FrameRelativeMotion.hpp"
 #include "bodies/RigidBody.hpp"
+#include "bodies/SubmarineSubsystems.hpp"
 #include "core/AtomicFile.hpp"
 #include "core/Error.hpp"
 #include "flow/PimpleSolver.hpp"
@@ -155,6 +156,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   // Free bodies: each one's grids move along its trajectory, which the
   // time loop extends step by step (predictor, correctors).
   std::vector<std::unique_ptr<RigidBody>> bodies;
+  std::vector<std::unique_ptr<SubmarineSubsystems>> subsystems;  // null: none
   std::vector<std::shared_ptr<BodyTrajectory>> trajectories;
   std::vector<std::vector<std::size_t>> body_grids;
   for (const FreeBodySpec& spec : flow.bodies) {
@@ -182,8 +184,14 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                      ? MotionSchedule::hold_then_release(spec.motion->motion, spec.release_time)
                      : MotionSchedule::prescribed(spec.motion->motion);
     }
-    bodies.push_back(std::make_unique<RigidBody>(spec.name, constant_mass(spec.mass), spec.dofs,
-                                                 spec.integrator, schedule));
+    // A submarine's tanks set its mass as they are blown (seed A.9-A.11).
+    subsystems.push_back(spec.subsystems ? std::make_unique<SubmarineSubsystems>(
+                                               *spec.subsystems, spec.name, 0.0, start)
+                                         : nullptr);
+    bodies.push_back(std::make_unique<RigidBody>(
+        spec.name,
+        subsystems.back() ? subsystems.back()->mass_schedule() : constant_mass(spec.mass),
+        spec.dofs, spec.integrator, schedule));
     bodies.back()->initialise(0.0, start);  // the motion's state, while held
     start = bodies.back()->state();
     trajectories.push_back(std::make_shared<BodyTrajectory>(0.0, start));
@@ -346,7 +354,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   // Each body's load at its current state: pressure and viscous forces on
   // its walls and their moment about its origin, plus any push, in body
   // axes (the dynamics add weight and buoyancy).
-  auto body_load = [&](std::size_t b) -> Vec6 {
+  // The flow's load on body b plus its subsystems' at time t (seed 2.4).
+  auto body_load = [&](std::size_t b, Real t) -> Vec6 {
     const BodyState& state = bodies[b]->state();
     Vec3 force = flow.bodies[b].external_force, moment = Vec3::Zero();
     for (const Index p : body_patches[b]) {
@@ -358,6 +367,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     const Eigen::Quaterniond to_body = state.attitude.normalized().conjugate();
     Vec6 load;
     load << to_body * force, to_body * moment;
+    if (subsystems[b])
+      load += subsystems[b]->load(t, state);
     return load;
   };
   std::vector<BodyRunRecord> body_records(bodies.size());
@@ -422,6 +433,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     for (const char* q : {"x", "y", "z", "vx", "vy", "vz", "yaw_deg", "pitch_deg", "roll_deg", "X",
                           "Y", "Z", "K", "M", "N", "correctors", "increment"})
       history_header << ',' << spec.name << '_' << q;
+    if (spec.subsystems) {
+      for (const char* q : {"stern_planes_deg", "rudder_deg", "commanded_speed", "propeller_rps",
+                            "X_propeller", "mass"})
+        history_header << ',' << spec.name << '_' << q;
+    }
   }
   history_header << "\n";
 
@@ -597,8 +613,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       };
       const std::vector<RigidTransform> at_start = displacements_at(time);
       const auto predicted = std::chrono::steady_clock::now();
-      for (std::size_t b = 0; b < bodies.size(); ++b)
+      for (std::size_t b = 0; b < bodies.size(); ++b) {
+        if (subsystems[b])
+          subsystems[b]->steer(time, bodies[b]->state());
         trajectories[b]->set_iterate(time + flow.dt, bodies[b]->predict(flow.dt));
+      }
       body_seconds += since(predicted);
       if (mover || motion)
         move_grids(at_start, displacements_at(time + flow.dt));
@@ -639,7 +658,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
             if (!more[b] || (k + 1) % flow.bodies[b].fluid_iterations != 0)
               continue;
             const auto corrected_at = std::chrono::steady_clock::now();
-            reports[b] = bodies[b]->correct(body_load(b));
+            reports[b] = bodies[b]->correct(body_load(b, time + flow.dt));
             body_seconds += since(corrected_at);
             if (reports[b].iteration == 1)
               first_increment[b] = reports[b].velocity_increment;
@@ -664,6 +683,8 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
           }
           r.last_increment = reports[b].velocity_increment;
           bodies[b]->accept_step();
+          if (subsystems[b])
+            subsystems[b]->after_step(time + flow.dt, bodies[b]->state());
           r.max_sinking_speed =
               std::max(r.max_sinking_speed, bodies[b]->state().inertial_velocity().z());
           trajectories[b]->set_iterate(time + flow.dt, bodies[b]->state());
@@ -734,13 +755,20 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         const Vec3 v = st.inertial_velocity();
         const EulerAngles e = st.euler();
         const Real deg = 180.0 / std::numbers::pi;
-        const Vec6 load = body_load(b);
+        const Vec6 load = body_load(b, time);
         history << ',' << st.position.x() << ',' << st.position.y() << ',' << st.position.z() << ','
                 << v.x() << ',' << v.y() << ',' << v.z() << ',' << e.yaw * deg << ','
                 << e.pitch * deg << ',' << e.roll * deg;
         for (int k = 0; k < 6; ++k)
           history << ',' << load[k];
         history << ',' << body_records[b].correctors << ',' << body_records[b].last_increment;
+        if (subsystems[b]) {
+          const SubmarineSubsystems& sub = *subsystems[b];
+          history << ',' << sub.deflections(time).stern_planes * deg << ','
+                  << sub.deflections(time).rudder * deg << ',' << sub.commanded_speed(time) << ','
+                  << sub.propeller_revolutions(time) << ',' << sub.propeller_load(time, st)(0)
+                  << ',' << bodies[b]->integrator().mass_properties().mass;
+        }
       }
       history << "\n";
       if (touching) {

@@ -6,6 +6,7 @@
 
 #include "core/Error.hpp"
 #include "sim/BodySectionReading.hpp"
+#include "sim/SubsystemSectionReading.hpp"
 
 namespace oversea {
 
@@ -49,6 +50,13 @@ std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density
                        ".release_time: a body is released from a motion; give it motion:");
     }
     read_integrator_options(b, density, spec.name, spec.integrator, &spec.fluid_iterations);
+    if (auto sub = b.optional_section("subsystems")) {
+      spec.subsystems = read_subsystems(
+          *sub, sub->optional_section("commands"), sub->optional_section("autopilot"),
+          sub->optional_section("zig_zag"), sub->required<double>("length", Range::positive()),
+          density, spec.mass, spec.velocity(0));
+      sub->finish();
+    }
     b.finish();
     out.push_back(std::move(spec));
   }

@@ -35,6 +35,15 @@
 //         # or coefficient_jacobian: {length, speed, coefficients: {table,
 //         #    configuration, values: {...}}}  (the coefficient model's added
 //         #    mass and its damping straight ahead at speed, as the seed's CFD runs)
+//       subsystems:                # optional: a submarine's planes, propeller,
+//         length: 70               # tanks, actuators and their commands, whose
+//         control_surfaces: {...}  # loads add to the flow's (seed 2.4) and whose
+//         propeller: {...}         # tanks set the mass (the body's mass is then
+//         ballast: {...}           # the dry body's); keys as in a fast-mode
+//         actuators: {...}         # case (sim/ManoeuvreCase.hpp)
+//         commands: {...}
+//         autopilot: {...}
+//         zig_zag: {...}
 
 #include <optional>
 #include <string>
@@ -44,6 +53,7 @@
 #include "bodies/DofMask.hpp"
 #include "bodies/IntegratorOptions.hpp"
 #include "bodies/MassProperties.hpp"
+#include "bodies/SubmarineSubsystems.hpp"
 #include "core/CaseSection.hpp"
 #include "sim/GridMotion.hpp"
 
@@ -64,7 +74,9 @@ struct FreeBodySpec {
   /// release_time, free after it; absent: free from the start.
   std::optional<GridMotion> motion;
   Real release_time = 0;  ///< +inf when held for the whole run
-  std::string where;      ///< file:line of the entry
+  /// A submarine's subsystems (`subsystems:`), their loads added to the flow's.
+  std::optional<SubmarineSubsystemsOptions> subsystems;
+  std::string where;  ///< file:line of the entry
 };
 
 /// Reads the optional `bodies:` list; the fluid's `density` enters the

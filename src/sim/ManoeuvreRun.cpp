@@ -210,9 +210,9 @@ Json turning_figures(const std::vector<Sample>& samples, Real length) {
 Json zig_zag_figures(const std::vector<Sample>& samples, const std::vector<Real>& switches,
                      const ManoeuvreCase& mc) {
   Json j = Json::object();
-  const bool vertical = mc.options.zig_zag_plane == ZigZagPlane::vertical;
-  const Real switch_angle = mc.options.zig_zag->switch_angle;
-  const Real start = mc.options.zig_zag->start_time;
+  const bool vertical = mc.options.subsystems.zig_zag_plane == ZigZagPlane::vertical;
+  const Real switch_angle = mc.options.subsystems.zig_zag->switch_angle;
+  const Real start = mc.options.subsystems.zig_zag->start_time;
   Real heading0 = samples.front().yaw_unwrapped;
   for (const Sample& s : samples)
     if (s.time <= start)

@@ -98,6 +98,46 @@ class FreeBodyTest(unittest.TestCase):
         for a, b in zip(*states):
             self.assertAlmostEqual(a, b, delta=1e-9 * max(1.0, abs(a)))
 
+    def test_a_propeller_pushes_a_cfd_body_and_enters_its_history(self):
+        # The light cylinder with a propeller subsystem (seed 2.4: its thrust
+        # adds to the flow's load): K_T = 0.5 at any J, D = 0.1 m, J_bs = 1,
+        # u_c = 0.5 m/s, so n = 5 /s and the thrust is rho n^2 D^4 (1 - t)
+        # K_T = 1.0828e-3 N at every speed. The body does not turn (surge and
+        # heave only), so the same push given as external_force must move it
+        # the same way; without either it does not surge at all.
+        case = self.tmp / "light.yaml"
+        text = LIGHT_BODY.read_text()
+        case.write_text(text[:text.index("verification:")])
+        thrust = 25 * 1e-4 * 0.8662 * 0.5
+        propeller = ("bodies.cylinder.subsystems={length: 1.0, propeller: {diameter: 0.1, "
+                     "thrust_coefficients: [0.5], torque_coefficients: [0.0], "
+                     "self_propulsion_advance_ratio: 1.0}, commands: {initial: {speed: 0.5}}}")
+        pushed = f"bodies.cylinder.external_force=[{thrust!r}, 0, 0]"
+        states = {}
+        for name, extra in (("bare", []), ("propelled", ["--set", propeller]),
+                            ("pushed", ["--set", pushed])):
+            out = self.tmp / name
+            r = run("run", case, "--out", out, "--set", "time.steps=20", *extra)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            body = json.loads((out / "summary.json").read_text())["flow"]["bodies"][0]
+            states[name] = body["position"] + body["velocity"]
+        self.assertAlmostEqual(states["bare"][3], 0.0, delta=1e-6)  # round-off of the O-grid
+        # About 0.6 of thrust t / (m + m_added) = 1.84e-3 m/s after 0.2 s: the
+        # viscous drag at this Reynolds number takes the rest.
+        self.assertGreater(states["propelled"][3], 1e-3)
+        for a, b in zip(states["propelled"], states["pushed"]):
+            self.assertAlmostEqual(a, b, delta=1e-9 * max(1.0, abs(b)))
+        rows = (self.tmp / "propelled" / "history.csv").read_text().splitlines()
+        header = rows[0].split(",")
+        last = rows[-1].split(",")
+        self.assertAlmostEqual(float(last[header.index("cylinder_X_propeller")]), thrust,
+                               delta=1e-9)
+        self.assertEqual(float(last[header.index("cylinder_propeller_rps")]), 5.0)
+        # Its actuators and tanks are not in the checkpoint: no restarts yet.
+        r = run("run", case, "--out", self.tmp / "stop", "--set", propeller, "--stop-after", "2")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("not in the checkpoint yet", r.stderr)
+
     def test_a_body_held_on_its_course_moves_freely_after_release(self):
         # Held at rest for 0.05 s, then free: it starts to rise only then.
         out = self.tmp / "held"

@@ -44,7 +44,7 @@ FastManoeuvreOptions rising_s1() {
   h.coefficients["Y_v|v|"] = -0.05;    // ESTIMATE
   h.coefficients["N_v|v|"] = 0.01;     // ESTIMATE: mirror of M_w|w|
 
-  ControlSurfaceOptions& c = o.control_surfaces;
+  ControlSurfaceOptions& c = o.subsystems.control_surfaces.emplace();
   c.length = length;
   c.Z_deltas = -0.005603;                          // Roddy
   c.M_deltas = -0.002409;                          // Roddy
@@ -52,14 +52,14 @@ FastManoeuvreOptions rising_s1() {
   c.N_deltar = -0.00624;                           // illustrative
   c.X_deltas_deltas = c.X_deltar_deltar = -0.002;  // illustrative
 
-  PropellerOptions& p = o.propeller;
+  PropellerOptions& p = o.subsystems.propeller.emplace();
   p.diameter = 5;
   p.thrust_coefficients = {0.60, -0.35, -0.05};  // illustrative
   p.torque_coefficients = {0.11, -0.05, -0.01};
   const Real resistance = 0.00277 * 0.5 * rho * length * length * 36;
   p.self_propulsion_advance_ratio = Propeller::self_propulsion_advance_ratio(p, resistance, 6);
 
-  BallastTanksOptions& b = o.ballast;
+  BallastTanksOptions& b = o.subsystems.ballast.emplace();
   for (const auto& [volume, x] :
        {std::pair{90.0, 25.0}, {90.0, 20.0}, {60.0, -20.0}, {60.0, -25.0}})
     b.tanks.push_back({volume, Vec3(x, 0, 0), 7.2, 1.0});
@@ -74,12 +74,12 @@ FastManoeuvreOptions rising_s1() {
   b.blowing_constant = 0.1;
   b.blow_start_time = 0;
 
-  o.stern_plane_actuator = {2.0, 0.7, 5 * deg, -30 * deg, 30 * deg};
-  o.rudder_actuator = o.stern_plane_actuator;
-  o.bow_plane_actuator = o.stern_plane_actuator;
-  o.speed_actuator = {0.3, 0.9, 0.1, 0, 10};
-  o.stern_planes = CommandSchedule(0, {{0, -20 * deg}, {17, -1 * deg}, {38, 3 * deg}});
-  o.commanded_speed = CommandSchedule(3, {{0, 6}});
+  o.subsystems.stern_plane_actuator = {2.0, 0.7, 5 * deg, -30 * deg, 30 * deg};
+  o.subsystems.rudder_actuator = o.subsystems.stern_plane_actuator;
+  o.subsystems.bow_plane_actuator = o.subsystems.stern_plane_actuator;
+  o.subsystems.speed_actuator = {0.3, 0.9, 0.1, 0, 10};
+  o.subsystems.stern_planes = CommandSchedule(0, {{0, -20 * deg}, {17, -1 * deg}, {38, 3 * deg}});
+  o.subsystems.commanded_speed = CommandSchedule(3, {{0, 6}});
   return o;
 }
 
@@ -139,7 +139,7 @@ TEST(FastManoeuvre, RisingRunRecord) {
     const EulerAngles e = s.euler();
     peak_pitch = std::max(peak_pitch, e.pitch);
     worst_roll = std::max(worst_roll, std::abs(e.roll));
-    if (sub.body().integrator().mass_properties().mass == rising_s1().ballast.dry.mass)
+    if (sub.body().integrator().mass_properties().mass == rising_s1().subsystems.ballast->dry.mass)
       emptied_at = std::min(emptied_at, sub.time());
     if ((i + 1) % 40 == 0)
       std::printf(
@@ -302,7 +302,7 @@ TEST(FastManoeuvre, RollStabilityAtTheStartIsTheHandFormula) {
   // to φ_E = K_P / (BG·B) (lateral CG 0).
   const FastManoeuvre sub(rising_s1(), 0, initial_state());
   const RollStabilityReport r = sub.roll_stability();
-  const MassProperties& m = sub.ballast().mass_properties(0);
+  const MassProperties& m = sub.subsystems().ballast()->mass_properties(0);
   const Real bg = m.centre_of_gravity.z() - m.centre_of_buoyancy.z();
   EXPECT_EQ(r.dK_dPhi, 0);
   EXPECT_TRUE(std::isinf(r.index));
@@ -326,29 +326,29 @@ TEST(FastManoeuvre, RollStabilityMarginAndIndexAgreeInSignDuringTheRise) {
 
 TEST(FastManoeuvre, AutopilotHoldsAnOrderedPitch) {
   FastManoeuvreOptions o = rising_s1();
-  o.ballast.blow_start_time = INFINITY;  // no blowing
-  o.stern_planes = CommandSchedule(0);
-  o.commanded_speed = CommandSchedule(3);
+  o.subsystems.ballast->blow_start_time = INFINITY;  // no blowing
+  o.subsystems.stern_planes = CommandSchedule(0);
+  o.subsystems.commanded_speed = CommandSchedule(3);
   AutopilotOptions a;
   a.pitch = {4.0, 0.1, 30.0};
-  o.autopilot = a;
-  o.autopilot_orders = {{5.0, AutopilotOrder::Kind::pitch, 8 * deg}};
+  o.subsystems.autopilot = a;
+  o.subsystems.autopilot_orders = {{5.0, AutopilotOrder::Kind::pitch, 8 * deg}};
   FastManoeuvre sub(o, 0, initial_state());
   for (int i = 0; i < 1200; ++i)
     sub.step(0.1);
   EXPECT_NEAR(sub.state().euler().pitch, 8 * deg, 0.3 * deg);
   EXPECT_LT(sub.deflections(sub.time()).stern_planes, 0);  // bow-up planes hold it
   // A schedule that still commands the planes after the autopilot takes them is refused.
-  o.stern_planes = CommandSchedule(0, {{10, 0.1}});
+  o.subsystems.stern_planes = CommandSchedule(0, {{10, 0.1}});
   EXPECT_THROW(FastManoeuvre(o, 0, initial_state()), InputError);
 }
 
 TEST(FastManoeuvre, ZigZagReversesThePlanesAtTheSwitchPitch) {
   FastManoeuvreOptions o = rising_s1();
-  o.ballast.blow_start_time = INFINITY;
-  o.stern_planes = CommandSchedule(0);
-  o.commanded_speed = CommandSchedule(6);
-  o.zig_zag = ZigZagOptions{10 * deg, 5 * deg, 2.0, -1};
+  o.subsystems.ballast->blow_start_time = INFINITY;
+  o.subsystems.stern_planes = CommandSchedule(0);
+  o.subsystems.commanded_speed = CommandSchedule(6);
+  o.subsystems.zig_zag = ZigZagOptions{10 * deg, 5 * deg, 2.0, -1};
   BodyState s = initial_state();
   s.velocity(0) = 6;
   FastManoeuvre sub(o, 0, s);

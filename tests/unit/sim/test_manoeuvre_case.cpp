@@ -50,17 +50,18 @@ TEST(ManoeuvreCase, ReadsTheRisingRunAndTheBoatItIncludes) {
   EXPECT_EQ(c.at("Y_r"), 0.007545);   // mirrored: −Z_q
   EXPECT_EQ(c.at("K_v"), -0.00348);   // values: the STR-like sail's estimate
   EXPECT_EQ(o.hydrodynamics.length, 70);
-  EXPECT_EQ(o.control_surfaces.M_deltas, -0.002409);
-  EXPECT_NEAR(o.control_surfaces.rudder_limit, 35 * degree, 1e-15);
-  EXPECT_EQ(o.ballast.tanks.size(), 4u);
-  EXPECT_EQ(o.ballast.blow_start_time, 0);  // the case's, merged into the boat's ballast
-  EXPECT_NEAR(o.stern_plane_actuator.rate_limit, 5 * degree, 1e-15);
-  EXPECT_EQ(o.speed_actuator.rate_limit, 0.1);  // m/s², not degrees
-  EXPECT_NEAR(o.stern_planes.value_at(20), -1 * degree, 1e-15);
-  EXPECT_EQ(o.commanded_speed.value_at(-1), 3);
-  EXPECT_EQ(o.commanded_speed.value_at(0), 6);
+  EXPECT_EQ(o.subsystems.control_surfaces->M_deltas, -0.002409);
+  EXPECT_NEAR(o.subsystems.control_surfaces->rudder_limit, 35 * degree, 1e-15);
+  EXPECT_EQ(o.subsystems.ballast->tanks.size(), 4u);
+  EXPECT_EQ(o.subsystems.ballast->blow_start_time,
+            0);  // the case's, merged into the boat's ballast
+  EXPECT_NEAR(o.subsystems.stern_plane_actuator.rate_limit, 5 * degree, 1e-15);
+  EXPECT_EQ(o.subsystems.speed_actuator.rate_limit, 0.1);  // m/s², not degrees
+  EXPECT_NEAR(o.subsystems.stern_planes.value_at(20), -1 * degree, 1e-15);
+  EXPECT_EQ(o.subsystems.commanded_speed.value_at(-1), 3);
+  EXPECT_EQ(o.subsystems.commanded_speed.value_at(0), 6);
   // J_bs from the resistance it balances: thrust = resistance at 6 m/s.
-  const Propeller propeller(o.propeller);
+  const Propeller propeller(*o.subsystems.propeller);
   Vec6 ahead = Vec6::Zero();
   ahead(0) = 6;
   EXPECT_NEAR(propeller.load(ahead, 6)(0), 250421.85, 1e-3);
@@ -69,17 +70,17 @@ TEST(ManoeuvreCase, ReadsTheRisingRunAndTheBoatItIncludes) {
 
 TEST(ManoeuvreCase, ReadsAutopilotOrdersAndTheZigZag) {
   const ManoeuvreCase turn = read("turning-circle.yaml");
-  ASSERT_TRUE(turn.options.autopilot);
-  ASSERT_EQ(turn.options.autopilot_orders.size(), 1u);
-  EXPECT_EQ(turn.options.autopilot_orders[0].kind, AutopilotOrder::Kind::depth);
-  EXPECT_EQ(turn.options.autopilot_orders[0].value, 100);
-  EXPECT_NEAR(turn.options.autopilot->depth.proportional, 0.5 * degree,
-              1e-15);                                             // deg/m in the file
-  EXPECT_TRUE(std::isinf(turn.options.ballast.blow_start_time));  // not blown
+  ASSERT_TRUE(turn.options.subsystems.autopilot);
+  ASSERT_EQ(turn.options.subsystems.autopilot_orders.size(), 1u);
+  EXPECT_EQ(turn.options.subsystems.autopilot_orders[0].kind, AutopilotOrder::Kind::depth);
+  EXPECT_EQ(turn.options.subsystems.autopilot_orders[0].value, 100);
+  EXPECT_NEAR(turn.options.subsystems.autopilot->depth.proportional, 0.5 * degree,
+              1e-15);                                                         // deg/m in the file
+  EXPECT_TRUE(std::isinf(turn.options.subsystems.ballast->blow_start_time));  // not blown
   const ManoeuvreCase zz = read("zig-zag-vertical.yaml");
-  ASSERT_TRUE(zz.options.zig_zag);
-  EXPECT_EQ(zz.options.zig_zag_plane, ZigZagPlane::vertical);
-  EXPECT_NEAR(zz.options.zig_zag->switch_angle, 10 * degree, 1e-15);
+  ASSERT_TRUE(zz.options.subsystems.zig_zag);
+  EXPECT_EQ(zz.options.subsystems.zig_zag_plane, ZigZagPlane::vertical);
+  EXPECT_NEAR(zz.options.subsystems.zig_zag->switch_angle, 10 * degree, 1e-15);
 }
 
 TEST(ManoeuvreCase, BadInputNamesItsPlace) {
