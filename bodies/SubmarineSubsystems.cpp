@@ -78,7 +78,17 @@ SubmarineSubsystems::SubmarineSubsystems(const SubmarineSubsystemsOptions& optio
           m_autopilot->order_heading(o.time, o.value);
           m_autopilot_rudder_from = std::min(m_autopilot_rudder_from, o.time + delay);
           break;
+        case AutopilotOrder::Kind::speed:
+          m_speed_orders.push_back({o.time + delay, o.kind, o.value});
+          break;
       }
+    }
+    std::stable_sort(
+        m_speed_orders.begin(), m_speed_orders.end(),
+        [](const AutopilotOrder& a, const AutopilotOrder& b) { return a.time < b.time; });
+    if (!m_speed_orders.empty()) {
+      require_no_tags_after(options.commanded_speed, m_speed_orders.front().time, body, "speed",
+                            "autopilot");
     }
     require_no_tags_after(options.stern_planes, m_autopilot_planes_from, body, "stern-plane",
                           "autopilot");
@@ -113,6 +123,12 @@ void SubmarineSubsystems::steer(Real t, const BodyState& s) {
       m_stern_planes.command(t, out.stern_planes);
     if (t >= m_autopilot_rudder_from)
       m_rudder.command(t, out.rudder);
+    // Speed orders take effect at the first step that starts after them.
+    std::size_t due = 0;
+    for (; due < m_speed_orders.size() && m_speed_orders[due].time <= t; ++due)
+      m_speed.command(t, m_speed_orders[due].value);
+    m_speed_orders.erase(m_speed_orders.begin(),
+                         m_speed_orders.begin() + static_cast<std::ptrdiff_t>(due));
   }
   if (m_zig_zag && t >= m_zig_zag->options().start_time) {
     if (!m_zig_zag_started)

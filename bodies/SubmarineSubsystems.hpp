@@ -23,9 +23,10 @@
 namespace oversea {
 
 /// An order to the autopilot: keep `value` (depth [m], pitch or heading
-/// [rad]) from `time` on (plus the operator's reaction delay).
+/// [rad]) from `time` on (plus the operator's reaction delay), or set the
+/// commanded speed [m/s] then (the speed actuator takes it from there).
 struct AutopilotOrder {
-  enum class Kind { depth, pitch, heading };
+  enum class Kind { depth, pitch, heading, speed };
   Real time = 0;
   Kind kind = Kind::depth;
   Real value = 0;
@@ -55,7 +56,8 @@ struct SubmarineSubsystemsOptions {
   CommandSchedule commanded_speed;       ///< u_c commands [m/s]
   /// Closed loop: the autopilot and its orders. It drives the stern planes
   /// from its first depth or pitch order on, the rudder from its first
-  /// heading order on; the channels' schedules then must have no later tags.
+  /// heading order on, the commanded speed from its first speed order on;
+  /// the channels' schedules then must have no later tags.
   std::optional<AutopilotOptions> autopilot;
   std::vector<AutopilotOrder> autopilot_orders;
   /// A zig-zag (instead of the schedule of its plane from its start on).
@@ -114,6 +116,7 @@ class SubmarineSubsystems {
   std::optional<Autopilot> m_autopilot;
   Real m_autopilot_planes_from = std::numeric_limits<Real>::infinity();
   Real m_autopilot_rudder_from = std::numeric_limits<Real>::infinity();
+  std::vector<AutopilotOrder> m_speed_orders;  // pending, by effective time
   std::optional<ZigZagRule> m_zig_zag;
   bool m_zig_zag_started = false;
   Real m_zig_zag_heading0 = 0;

@@ -37,7 +37,7 @@
 //   autopilot: {depth: {proportional, integral, derivative}, pitch, heading,
 //               max_pitch_command, stern_plane_limit, rudder_limit, stern_plane_sign,
 //               rudder_sign, reaction_delay,
-//               orders: [{time, depth | pitch | heading}]}
+//               orders: [{time, depth | pitch | heading | speed}]}
 //   zig_zag: {plane: vertical | horizontal, deflection, switch_angle, start_time, plane_sign}
 //   manoeuvre: {type: rising | turning-circle | zig-zag | free, emergence_depth}
 

@@ -144,10 +144,11 @@ void read_autopilot(const CaseSection& a, SubmarineSubsystemsOptions& o) {
     AutopilotOrder r;
     r.time = order.required<double>("time");
     const bool depth = order.has("depth"), pitch = order.has("pitch"),
-               heading = order.has("heading");
-    if (depth + pitch + heading != 1) {
+               heading = order.has("heading"), speed = order.has("speed");
+    if (depth + pitch + heading + speed != 1) {
       throw InputError(order.where() + ": " + order.path() +
-                       ": an order keeps one of depth [m], pitch [deg] or heading [deg]");
+                       ": an order keeps one of depth [m], pitch [deg] or heading [deg], or "
+                       "sets speed [m/s]");
     }
     if (depth) {
       r.kind = AutopilotOrder::Kind::depth;
@@ -155,9 +156,12 @@ void read_autopilot(const CaseSection& a, SubmarineSubsystemsOptions& o) {
     } else if (pitch) {
       r.kind = AutopilotOrder::Kind::pitch;
       r.value = degree * order.required<double>("pitch");
-    } else {
+    } else if (heading) {
       r.kind = AutopilotOrder::Kind::heading;
       r.value = degree * order.required<double>("heading");
+    } else {
+      r.kind = AutopilotOrder::Kind::speed;
+      r.value = order.required<double>("speed", Range::non_negative());
     }
     order.finish();
     o.autopilot_orders.push_back(r);

@@ -62,6 +62,25 @@ TEST(SubmarineSubsystems, LoadIsThePlanesAndThePropellers) {
   EXPECT_EQ(sub.propeller_revolutions(t), 3.0);  // u_c / (J_bs D)
 }
 
+TEST(SubmarineSubsystems, SpeedOrdersReachTheSpeedActuatorAfterTheDelay) {
+  SubmarineSubsystemsOptions o = bare();
+  AutopilotOptions a;
+  a.reaction_delay = 2;
+  o.autopilot = a;
+  o.autopilot_orders = {{5, AutopilotOrder::Kind::speed, 6}};
+  o.commanded_speed = CommandSchedule(3);
+  SubmarineSubsystems sub(o, "sub", 0, ahead(3));
+  for (Real t = 0; t < 7; t += 0.5) {
+    sub.steer(t, ahead(3));
+    EXPECT_EQ(sub.commanded_speed(t + 0.25), 3) << t;
+  }
+  sub.steer(7, ahead(3));
+  EXPECT_NEAR(sub.commanded_speed(8), 6, 1e-9);  // the prompt actuator follows at once
+  // A speed schedule that goes on after the autopilot takes the speed is refused.
+  o.commanded_speed = CommandSchedule(3, {{10, 4}});
+  EXPECT_THROW(SubmarineSubsystems(o, "sub", 0, ahead(3)), InputError);
+}
+
 TEST(SubmarineSubsystems, ControllersMayNotShareAPlane) {
   SubmarineSubsystemsOptions o = bare();
   o.autopilot = AutopilotOptions{};
