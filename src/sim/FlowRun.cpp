@@ -421,7 +421,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   if (overset)
     history_header << ",fringe_imbalance";
   if (flow_solver.turbulence())
-    history_header << ",residual_k,residual_omega";
+    history_header << ",residual_k,residual_omega,clipped_k_omega";
   if (mover)
     history_header << ",orphans,receptors,revived_cells,assembly_s";
   const bool check_contact = moving_overset && contact.n_pairs() > 0;
@@ -453,6 +453,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   std::ostringstream history;
   std::vector<Real> history_t, history_cd, history_cl, history_dp;
   int first_step = 1;
+  bool clipping_reported = false;
   Index max_orphans = 0;
   std::int64_t max_revived = 0;
   Real max_continuity = 0, max_fringe = 0, assembly_seconds = 0;
@@ -725,8 +726,18 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       }
       if (overset)
         history << ',' << last.fringe_imbalance;
-      if (flow_solver.turbulence())
-        history << ',' << last.turbulence_residual[0] << ',' << last.turbulence_residual[1];
+      if (flow_solver.turbulence()) {
+        // k and ω are floored, never negative; the cells raised to their
+        // floor in the step's last outer iteration are reported (issue 6).
+        const std::int64_t clipped = flow_solver.turbulence()->last_report().clipped;
+        history << ',' << last.turbulence_residual[0] << ',' << last.turbulence_residual[1] << ','
+                << clipped;
+        if (clipped > 0 && !clipping_reported) {
+          log.warn("turbulence: step " + std::to_string(step) + ": " + std::to_string(clipped) +
+                   " cell(s) had k or omega raised to its floor (history.csv clipped_k_omega)");
+          clipping_reported = true;
+        }
+      }
       if (mover) {
         history << ',' << update.orphans << ',' << update.receptors << ',' << revived << ','
                 << comm.max(update.seconds);
@@ -870,6 +881,9 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   j["final_residual_u"] = last.velocity_residual[0];
   j["final_residual_v"] = last.velocity_residual[1];
   j["final_residual_p"] = last.pressure_residual;
+  if (flow_solver.turbulence())
+    j["final_clipped_k_omega"] =
+        static_cast<long long>(flow_solver.turbulence()->last_report().clipped);
   j["final_continuity_error"] = last.continuity_error;
   j["max_continuity_error"] = max_continuity;
   if (overset) {

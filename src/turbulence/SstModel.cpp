@@ -329,6 +329,7 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   }
   report.clipped = m_comm.sum(clipped);
   update_eddy_viscosity(g, strain);
+  m_last_report = report;
   return report;
 }
 

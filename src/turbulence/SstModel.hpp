@@ -81,6 +81,8 @@ class SstModel {
   SstReport solve(const FvGeometry& geometry, const std::array<ScalarField, 3>& velocity,
                   const std::vector<Real>& flux, const OversetRows& overset, Real time, Real dt,
                   TimeScheme scheme, bool transient, bool last_outer);
+  /// What the last solve() reported (e.g. the cells it clipped).
+  const SstReport& last_report() const { return m_last_report; }
 
   const ScalarField& k() const { return m_k; }
   const ScalarField& omega() const { return m_omega; }
@@ -101,6 +103,7 @@ class SstModel {
   void read_checkpoint(BinaryReader& in);
 
  private:
+  SstReport m_last_report;
   const Communicator& m_comm;
   const LocalMesh& m_mesh;
   SstOptions m_options;

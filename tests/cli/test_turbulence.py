@@ -68,6 +68,13 @@ class FlatPlateTest(unittest.TestCase):
         header = (out / "history.csv").read_text().splitlines()[0].split(",")
         self.assertIn("residual_k", header)
         self.assertIn("residual_omega", header)
+        # k and omega floored, never negative, and the clipped cells counted.
+        column = header.index("clipped_k_omega")
+        rows = (out / "history.csv").read_text().splitlines()[1:]
+        clipped = [int(row.split(",")[column]) for row in rows]
+        self.assertTrue(all(c >= 0 for c in clipped))
+        self.assertEqual(flow["final_clipped_k_omega"], clipped[-1])
+        print(f"cells with k or omega clipped: {max(clipped)} at most, {clipped[-1]} at the end")
 
     def test_wall_functions_at_y_plus_60_give_the_resolved_skin_friction(self):
         # Measured when this was written: Cf 0.00269272 (+0.6 % of the
