@@ -33,9 +33,10 @@ ActuatedCommand::ActuatedCommand(const ActuatorOptions& actuator, const CommandS
 void ActuatedCommand::command(Real time, Real value) {
   require_input(std::isfinite(time) && std::isfinite(value),
                 "actuated command: a command needs a finite time and value");
-  require_input(time >= m_times.back(),
-                "actuated command: a command at t = " + std::to_string(time) +
-                    " s is before the last one at " + std::to_string(m_times.back()) + " s");
+  if (!(time >= m_times.back())) {
+    throw InputError("actuated command: a command at t = " + std::to_string(time) +
+                     " s is before the last one at " + std::to_string(m_times.back()) + " s");
+  }
   if (value == m_phases.back().target())
     return;
   Actuator a = m_phases.back();
@@ -45,9 +46,11 @@ void ActuatedCommand::command(Real time, Real value) {
 }
 
 const Actuator& ActuatedCommand::at(Real time) const {
-  require_input(time >= m_start_time,
-                "actuated command: t = " + std::to_string(time) +
-                    " s is before the start at t = " + std::to_string(m_start_time) + " s");
+  // Checked before the message is built: this runs several times a load.
+  if (!(time >= m_start_time)) {
+    throw InputError("actuated command: t = " + std::to_string(time) +
+                     " s is before the start at t = " + std::to_string(m_start_time) + " s");
+  }
   const auto it = std::upper_bound(m_times.begin(), m_times.end(), time);
   return m_phases[static_cast<std::size_t>(it - m_times.begin()) - 1];
 }

@@ -72,9 +72,10 @@ Real Actuator::peak_rate(Real initial_value, Real initial_rate, Real target, Rea
 void Actuator::command(Real time, Real target) {
   require_input(std::isfinite(time) && std::isfinite(target),
                 "actuator: command time and value must be finite");
-  require_input(time >= m_time, "actuator: command at t = " + std::to_string(time) +
-                                    " s is before the last one at t = " + std::to_string(m_time) +
-                                    " s");
+  if (!(time >= m_time)) {
+    throw InputError("actuator: command at t = " + std::to_string(time) +
+                     " s is before the last one at t = " + std::to_string(m_time) + " s");
+  }
   const Real clipped = std::clamp(target, m_options.lower_limit, m_options.upper_limit);
   if (clipped == m_target)
     return;

@@ -96,9 +96,10 @@ Real Autopilot::pid(Loop& loop, const PidGains& g, Real error, Real rate_of_erro
 
 AutopilotOutput Autopilot::update(Real time, const AutopilotMeasurement& m) {
   require_input(std::isfinite(time), "autopilot: update time must be finite");
-  require_input(!m_started || time >= m_last_time,
-                "autopilot: update at t = " + std::to_string(time) +
-                    " s is before the previous one at t = " + std::to_string(m_last_time) + " s");
+  if (m_started && !(time >= m_last_time)) {
+    throw InputError("autopilot: update at t = " + std::to_string(time) +
+                     " s is before the previous one at t = " + std::to_string(m_last_time) + " s");
+  }
   const Real dt = m_started ? time - m_last_time : 0;
   m_started = true;
   m_last_time = time;
