@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -61,6 +62,24 @@ Real ActuatedCommand::value(Real time) const {
 
 Real ActuatedCommand::rate(Real time) const {
   return at(time).rate(time);
+}
+
+void ActuatedCommand::write_checkpoint(BinaryWriter& out) const {
+  out.tag("actuated-command");
+  out.value(m_start_time);
+  out.vector(m_times);
+  for (const Actuator& a : m_phases)
+    a.write_checkpoint(out);
+}
+
+void ActuatedCommand::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("actuated-command");
+  m_start_time = in.value<Real>();
+  m_times = in.vector<Real>();
+  const Actuator model = m_phases.front();
+  m_phases.assign(m_times.size(), model);
+  for (Actuator& a : m_phases)
+    a.read_checkpoint(in);
 }
 
 }  // namespace oversea

@@ -9,6 +9,9 @@
 
 namespace oversea {
 
+class BinaryWriter;
+class BinaryReader;
+
 /// Response of an Actuator to every tag of a CommandSchedule from
 /// `start_time` on. The actuator starts at rest at the schedule's value just
 /// before `start_time`; each tag at or after it is a command issued at its
@@ -31,6 +34,13 @@ class ActuatedCommand {
   Real value(Real time) const;
   /// dδ/dt at `time`.
   Real rate(Real time) const;
+
+  /// Writes the commands issued so far (for a restart: an autopilot's are
+  /// not in the schedule).
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote, on an object built from the
+  /// same actuator options.
+  void read_checkpoint(BinaryReader& in);
 
  private:
   const Actuator& at(Real time) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -127,6 +128,16 @@ Real Actuator::value(Real time) const {
 Real Actuator::rate(Real time) const {
   const Real v = unclipped(time);
   return v == value(time) ? unclipped_rate(time) : 0;
+}
+
+void Actuator::write_checkpoint(BinaryWriter& out) const {
+  for (Real v : {m_time, m_start, m_start_rate, m_target, m_frequency})
+    out.value(v);
+}
+
+void Actuator::read_checkpoint(BinaryReader& in) {
+  for (Real* v : {&m_time, &m_start, &m_start_rate, &m_target, &m_frequency})
+    *v = in.value<Real>();
 }
 
 }  // namespace oversea

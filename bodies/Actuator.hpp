@@ -8,6 +8,9 @@
 
 namespace oversea {
 
+class BinaryWriter;
+class BinaryReader;
+
 /// Dynamics and limits of one actuated quantity δ (a plane angle [rad], or
 /// the commanded speed u_c [m/s] driving the propeller).
 struct ActuatorOptions {
@@ -65,6 +68,11 @@ class Actuator {
   /// (closed form: the larger of |δ̇0| and the first extremum).
   static Real peak_rate(Real initial_value, Real initial_rate, Real target, Real frequency,
                         Real damping_ratio);
+
+  /// Writes the response's state (the command in force, its start and ω).
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote (the options stay this one's).
+  void read_checkpoint(BinaryReader& in);
 
  private:
   Real unclipped(Real time) const;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -137,6 +138,24 @@ AutopilotOutput Autopilot::update(Real time, const AutopilotMeasurement& m) {
     out.rudder = o.rudder_sign * demand;
   }
   return out;
+}
+
+void Autopilot::write_checkpoint(BinaryWriter& out) const {
+  out.tag("autopilot");
+  out.vector(m_orders);
+  for (const Loop* l : {&m_depth, &m_pitch, &m_heading})
+    out.value(*l);
+  out.value(static_cast<std::int8_t>(m_started));
+  out.value(m_last_time);
+}
+
+void Autopilot::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("autopilot");
+  m_orders = in.vector<Order>();
+  for (Loop* l : {&m_depth, &m_pitch, &m_heading})
+    *l = in.value<Loop>();
+  m_started = in.value<std::int8_t>() != 0;
+  m_last_time = in.value<Real>();
 }
 
 }  // namespace oversea

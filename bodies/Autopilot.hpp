@@ -11,6 +11,9 @@
 
 namespace oversea {
 
+class BinaryWriter;
+class BinaryReader;
+
 /// Gains of one PID loop; the derivative acts on the measured rate, not on
 /// the error, so a new order gives no derivative kick.
 struct PidGains {
@@ -79,6 +82,11 @@ class Autopilot {
   AutopilotOutput update(Real time, const AutopilotMeasurement& measured);
   /// The options in use.
   const AutopilotOptions& options() const { return m_options; }
+
+  /// Writes the pending orders, the loops' set-points and integrals.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote.
+  void read_checkpoint(BinaryReader& in);
 
  private:
   enum class Kind { depth, pitch, heading };

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -128,6 +129,18 @@ MassProperties BallastTanks::mass_properties(Real time) const {
 
 MassSchedule BallastTanks::schedule() const {
   return [this](Real time) { return mass_properties(time); };
+}
+
+void BallastTanks::write_checkpoint(BinaryWriter& out) const {
+  out.tag("ballast");
+  for (Real v : {m_time, m_depth, m_depth_rate, m_pitch, m_pitch_rate})
+    out.value(v);
+}
+
+void BallastTanks::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("ballast");
+  for (Real* v : {&m_time, &m_depth, &m_depth_rate, &m_pitch, &m_pitch_rate})
+    *v = in.value<Real>();
 }
 
 }  // namespace oversea

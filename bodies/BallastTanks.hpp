@@ -9,6 +9,9 @@
 
 namespace oversea {
 
+class BinaryWriter;
+class BinaryReader;
+
 /// One main ballast tank, in body axes from the body origin. The tank is
 /// taken as prismatic in z: the water left in it fills its lower part, so its
 /// centroid drops as it empties (this is what shifts the CG in z).
@@ -94,6 +97,12 @@ class BallastTanks {
   Real delivered_air(Real time) const;
   /// The options in use.
   const BallastTanksOptions& options() const { return m_options; }
+
+  /// Writes the last update()'s depth, pitch and rates (the air delivered
+  /// follows from the time).
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote.
+  void read_checkpoint(BinaryReader& in);
 
  private:
   BallastTanksOptions m_options;

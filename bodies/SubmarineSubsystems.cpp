@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "bodies/Attitude.hpp"
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -167,6 +168,52 @@ Vec6 SubmarineSubsystems::propeller_load(Real time, const BodyState& state) cons
 
 std::vector<Real> SubmarineSubsystems::zig_zag_switch_times() const {
   return m_zig_zag ? m_zig_zag->switch_times() : std::vector<Real>{};
+}
+
+void SubmarineSubsystems::write_checkpoint(BinaryWriter& out) const {
+  out.tag("submarine-subsystems");
+  for (const ActuatedCommand* c : {&m_stern_planes, &m_rudder, &m_bow_planes, &m_speed})
+    c->write_checkpoint(out);
+  out.value(static_cast<std::int8_t>(m_ballast != nullptr));
+  if (m_ballast)
+    m_ballast->write_checkpoint(out);
+  out.value(static_cast<std::int8_t>(m_autopilot.has_value()));
+  if (m_autopilot)
+    m_autopilot->write_checkpoint(out);
+  out.vector(m_speed_orders);
+  out.value(static_cast<std::int8_t>(m_zig_zag.has_value()));
+  if (m_zig_zag)
+    m_zig_zag->write_checkpoint(out);
+  out.value(static_cast<std::int8_t>(m_zig_zag_started));
+  out.value(m_zig_zag_heading0);
+}
+
+void SubmarineSubsystems::read_checkpoint(BinaryReader& in) {
+  in.expect_tag("submarine-subsystems");
+  for (ActuatedCommand* c : {&m_stern_planes, &m_rudder, &m_bow_planes, &m_speed})
+    c->read_checkpoint(in);
+  auto same = [&](bool written, bool here, const char* what) {
+    if (written != here) {
+      throw InputError(std::string("the checkpoint's subsystems ") + (written ? "have" : "lack") +
+                       " " + what + "; this case's " + (here ? "have" : "lack") +
+                       " it (another case?)");
+    }
+  };
+  const bool ballast = in.value<std::int8_t>() != 0;
+  same(ballast, m_ballast != nullptr, "ballast tanks");
+  if (m_ballast)
+    m_ballast->read_checkpoint(in);
+  const bool autopilot = in.value<std::int8_t>() != 0;
+  same(autopilot, m_autopilot.has_value(), "an autopilot");
+  if (m_autopilot)
+    m_autopilot->read_checkpoint(in);
+  m_speed_orders = in.vector<AutopilotOrder>();
+  const bool zig_zag = in.value<std::int8_t>() != 0;
+  same(zig_zag, m_zig_zag.has_value(), "a zig-zag");
+  if (m_zig_zag)
+    m_zig_zag->read_checkpoint(in);
+  m_zig_zag_started = in.value<std::int8_t>() != 0;
+  m_zig_zag_heading0 = in.value<Real>();
 }
 
 }  // namespace oversea

@@ -22,6 +22,9 @@
 
 namespace oversea {
 
+class BinaryWriter;
+class BinaryReader;
+
 /// An order to the autopilot: keep `value` (depth [m], pitch or heading
 /// [rad]) from `time` on (plus the operator's reaction delay), or set the
 /// commanded speed [m/s] then (the speed actuator takes it from there).
@@ -104,6 +107,12 @@ class SubmarineSubsystems {
   std::vector<Real> zig_zag_switch_times() const;
   /// The ballast model, if any.
   const BallastTanks* ballast() const { return m_ballast.get(); }
+  /// Writes everything a restart needs: the commands issued so far, the
+  /// autopilot's loops and pending orders, the zig-zag's state, the tanks'.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote, on subsystems built from the
+  /// same options (InputError if the checkpoint's subsystems differ).
+  void read_checkpoint(BinaryReader& in);
   /// The options in use.
   const SubmarineSubsystemsOptions& options() const { return m_options; }
 

@@ -4,6 +4,7 @@
 #include <limits>
 #include <string>
 
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -30,6 +31,16 @@ Real ZigZagRule::update(Real time, Real angle) {
     m_switch_times.push_back(time);
   }
   return m_direction * m_options.plane_sign * m_options.deflection;
+}
+
+void ZigZagRule::write_checkpoint(BinaryWriter& out) const {
+  out.value(m_direction);
+  out.vector(m_switch_times);
+}
+
+void ZigZagRule::read_checkpoint(BinaryReader& in) {
+  m_direction = in.value<Real>();
+  m_switch_times = in.vector<Real>();
 }
 
 }  // namespace oversea

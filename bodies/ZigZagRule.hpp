@@ -10,6 +10,9 @@
 
 namespace oversea {
 
+class BinaryWriter;
+class BinaryReader;
+
 /// Angles in rad, times in s.
 struct ZigZagOptions {
   Real deflection = 0;    ///< |δ| commanded [rad], > 0
@@ -39,6 +42,11 @@ class ZigZagRule {
   const std::vector<Real>& switch_times() const { return m_switch_times; }
   /// The options in use.
   const ZigZagOptions& options() const { return m_options; }
+
+  /// Writes the direction being turned and the reversals so far.
+  void write_checkpoint(BinaryWriter& out) const;
+  /// Restores what write_checkpoint() wrote.
+  void read_checkpoint(BinaryReader& in);
 
  private:
   ZigZagOptions m_options;

@@ -279,15 +279,6 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
     }
     if (args.restart && !flow)
       throw InputError("--restart: the case has no flow section, so there is nothing to restart");
-    if (flow && (args.restart || args.stop_after > 0)) {
-      for (const FreeBodySpec& b : flow->bodies) {
-        if (b.subsystems) {
-          throw InputError(b.where + ": body '" + b.name +
-                           "': subsystems: their actuators, autopilot and tanks are not in the "
-                           "checkpoint yet; run the case without --restart or --stop-after");
-        }
-      }
-    }
     if (flow && flow->verification &&
         (flow->verification->type == "manufactured-solution" ||
          flow->verification->type == "taylor-green")) {

@@ -12,7 +12,7 @@ namespace {
 
 // 2: pressure-probe samples; 3: moving grids and free bodies, run maxima;
 // 4: turbulence fields
-constexpr int format_version = 4;
+constexpr int format_version = 5;  // 5: submarine subsystems of free bodies
 
 std::filesystem::path rank_file(const std::filesystem::path& dir, int rank) {
   return dir / ("flow_rank" + std::to_string(rank) + ".bin");

@@ -87,13 +87,17 @@ void write_fields(const std::filesystem::path& dir, const std::string& name,
 // The motion part of a checkpoint: each free body's integrator (by name),
 // then the moving grids' donor search hints.
 std::string motion_state(const std::vector<std::unique_ptr<RigidBody>>& bodies,
+                         const std::vector<std::unique_ptr<SubmarineSubsystems>>& subsystems,
                          const MovingOverset* mover) {
   BinaryWriter out;
   out.tag("motion-state");
   out.value(static_cast<std::uint64_t>(bodies.size()));
-  for (const auto& body : bodies) {
-    out.tag(body->name());
-    body->write_checkpoint(out);
+  for (std::size_t b = 0; b < bodies.size(); ++b) {
+    out.tag(bodies[b]->name());
+    bodies[b]->write_checkpoint(out);
+    out.value(static_cast<std::int8_t>(subsystems[b] != nullptr));
+    if (subsystems[b])
+      subsystems[b]->write_checkpoint(out);
   }
   out.value(static_cast<std::int8_t>(mover != nullptr));
   if (mover)
@@ -106,6 +110,7 @@ std::string motion_state(const std::vector<std::unique_ptr<RigidBody>>& bodies,
 // checkpoint in errors.
 void restore_motion_state(const std::string& bytes, const std::string& source, Real time,
                           const std::vector<std::unique_ptr<RigidBody>>& bodies,
+                          const std::vector<std::unique_ptr<SubmarineSubsystems>>& subsystems,
                           const std::vector<std::shared_ptr<BodyTrajectory>>& trajectories,
                           MovingOverset* mover) {
   BinaryReader in(bytes, source);
@@ -119,6 +124,14 @@ void restore_motion_state(const std::string& bytes, const std::string& source, R
     in.expect_tag(bodies[b]->name());
     try {
       bodies[b]->read_checkpoint(in);
+      const bool written = in.value<std::int8_t>() != 0;
+      if (written != (subsystems[b] != nullptr)) {
+        throw InputError("body '" + bodies[b]->name() + "' " +
+                         (written ? "had subsystems: in the run that wrote it; not in this case"
+                                  : "has subsystems: in this case; not in the run that wrote it"));
+      }
+      if (subsystems[b])
+        subsystems[b]->read_checkpoint(in);
     } catch (const InputError& e) {
       throw InputError(source + ": " + e.what());
     }
@@ -490,7 +503,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     min_clearance = p.min_clearance;
     min_clearance_time = p.min_clearance_time;
     body_records = p.body_records;
-    restore_motion_state(p.motion_state, source, time, bodies, trajectories,
+    restore_motion_state(p.motion_state, source, time, bodies, subsystems, trajectories,
                          mover ? &*mover : nullptr);
     if (SstModel* turbulence = flow_solver.turbulence()) {
       if (p.turbulence_state.empty()) {
@@ -533,7 +546,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     p.min_clearance = min_clearance;
     p.min_clearance_time = min_clearance_time;
     p.body_records = body_records;
-    p.motion_state = motion_state(bodies, mover ? &*mover : nullptr);
+    p.motion_state = motion_state(bodies, subsystems, mover ? &*mover : nullptr);
     if (const SstModel* turbulence = flow_solver.turbulence()) {
       BinaryWriter w;
       turbulence->write_checkpoint(w);

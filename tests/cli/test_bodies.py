@@ -133,10 +133,7 @@ class FreeBodyTest(unittest.TestCase):
         self.assertAlmostEqual(float(last[header.index("cylinder_X_propeller")]), thrust,
                                delta=1e-9)
         self.assertEqual(float(last[header.index("cylinder_propeller_rps")]), 5.0)
-        # Its actuators and tanks are not in the checkpoint: no restarts yet.
-        r = run("run", case, "--out", self.tmp / "stop", "--set", propeller, "--stop-after", "2")
-        self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("not in the checkpoint yet", r.stderr)
+        # (Its restart, bit for bit: test_restart.py.)
 
     def test_a_body_held_on_its_course_moves_freely_after_release(self):
         # Held at rest for 0.05 s, then free: it starts to rise only then.

@@ -189,6 +189,32 @@ class MovingRestartTest(unittest.TestCase):
         flow = self.check(case, sets, 16, 5, columns=("cylinder_z",))
         self.assertLess(flow["bodies"][0]["position"][2], 0.0)  # released: it rose
 
+    def test_a_propelled_body_whose_speed_order_comes_after_the_restart(self):
+        # The light cylinder with a propeller, its commanded speed ordered
+        # through the autopilot (reaction delay 0.03 s) at 0.06 s, and a
+        # speed actuator that follows it slowly: the actuator's response and
+        # the pending order cross the checkpoint at step 5. A pitch order the
+        # body cannot follow (pitch is not free) winds up the pitch loop's
+        # integral, so the stern-plane commands depend on the whole history.
+        case = self.without_verification(LIGHT_BODY)
+        sets = ["time.steps=14",
+                "bodies.cylinder.subsystems={length: 1.0, propeller: {diameter: 0.1, "
+                "thrust_coefficients: [0.5, -0.2], torque_coefficients: [0.0], "
+                "self_propulsion_advance_ratio: 1.0}, actuators: {speed: {natural_frequency: 20, "
+                "rate_limit: 5}}, commands: {initial: {speed: 0.2}}, autopilot: {reaction_delay: "
+                "0.03, pitch: {proportional: 0.1, integral: 2.0}, "
+                "orders: [{time: 0, pitch: 5}, {time: 0.06, speed: 0.6}]}}"]
+        flow = self.check(case, sets, 14, 5, columns=("cylinder_commanded_speed",
+                                                      "cylinder_X_propeller",
+                                                      "cylinder_stern_planes_deg"))
+        self.assertGreater(flow["bodies"][0]["velocity"][0], 0.0)  # pushed ahead
+        rows = rows_without_timings(self.tmp / "straight" / "history.csv")
+        speed = [float(r[rows[0].index("cylinder_commanded_speed")]) for r in rows[1:]]
+        self.assertEqual(speed[7], 0.2)   # t = 0.08 s: the order is not due until 0.09 s
+        self.assertGreater(speed[-1], 0.3)  # and was followed after the restart
+        planes = [float(r[rows[0].index("cylinder_stern_planes_deg")]) for r in rows[1:]]
+        self.assertLess(planes[-1], planes[6])  # the integral kept winding up (bow-up planes)
+
     def test_more_steps_on_two_ranks_with_a_prescribed_motion_are_refused(self):
         case = self.without_verification(OSCILLATING)
         args = [a for s in COARSE_OSCILLATING[1::2] + ["time.steps=4"] for a in ("--set", s)]

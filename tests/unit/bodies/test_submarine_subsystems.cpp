@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <numbers>
 
+#include "bodies/Attitude.hpp"
+#include "core/BinaryStream.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -79,6 +82,64 @@ TEST(SubmarineSubsystems, SpeedOrdersReachTheSpeedActuatorAfterTheDelay) {
   // A speed schedule that goes on after the autopilot takes the speed is refused.
   o.commanded_speed = CommandSchedule(3, {{10, 4}});
   EXPECT_THROW(SubmarineSubsystems(o, "sub", 0, ahead(3)), InputError);
+}
+
+TEST(SubmarineSubsystems, CheckpointRestoresCommandsLoopsAndTanks) {
+  SubmarineSubsystemsOptions o = bare();
+  o.stern_plane_actuator = {2.0, 0.7, 5 * deg, -30 * deg, 30 * deg};
+  BallastTanksOptions& b = o.ballast.emplace();
+  b.dry = o.mass;
+  b.dry.volume = 1.2;
+  b.tanks = {{0.2, Vec3(1, 0, 0), 0.5, 1.0}};
+  b.reservoir_air_mass = 2;
+  b.blowing_constant = 0.1;
+  b.blow_start_time = 0;
+  o.autopilot = AutopilotOptions{};
+  o.autopilot->heading = {1.0, 0.1, 0.5};
+  o.autopilot_orders = {{0, AutopilotOrder::Kind::heading, 0.3},
+                        {4, AutopilotOrder::Kind::speed, 5}};
+  o.zig_zag = ZigZagOptions{10 * deg, 2 * deg, 1, -1};
+  // A scripted motion: pitching and turning, rising slowly.
+  auto state_at = [](Real t) {
+    BodyState s;
+    s.position = Vec3(3 * t, 0, 50 - 0.2 * t);
+    s.velocity(0) = 3;
+    s.attitude = quaternion_from_euler({0.05 * t, 0.04 * std::sin(t), 0});
+    return s;
+  };
+  SubmarineSubsystems straight(o, "sub", 0, state_at(0));
+  SubmarineSubsystems restarted(o, "sub", 0, state_at(0));
+  const Real dt = 0.1;
+  for (int i = 0; i < 60; ++i) {
+    straight.steer(i * dt, state_at(i * dt));
+    straight.after_step((i + 1) * dt, state_at((i + 1) * dt));
+    if (i == 29) {
+      BinaryWriter w;
+      straight.write_checkpoint(w);
+      BinaryReader r(w.bytes(), "test");
+      restarted.read_checkpoint(r);
+      r.expect_end();
+    }
+    if (i >= 30) {
+      restarted.steer(i * dt, state_at(i * dt));
+      restarted.after_step((i + 1) * dt, state_at((i + 1) * dt));
+      const Real t = (i + 0.5) * dt;
+      EXPECT_EQ(straight.deflections(t).stern_planes, restarted.deflections(t).stern_planes);
+      EXPECT_EQ(straight.deflections(t).rudder, restarted.deflections(t).rudder);
+      EXPECT_EQ(straight.commanded_speed(t), restarted.commanded_speed(t));
+      EXPECT_EQ(straight.mass_schedule()(t).mass, restarted.mass_schedule()(t).mass);
+    }
+  }
+  EXPECT_FALSE(straight.zig_zag_switch_times().empty());  // the zig-zag did reverse
+  EXPECT_EQ(straight.zig_zag_switch_times(), restarted.zig_zag_switch_times());
+  EXPECT_NEAR(straight.commanded_speed(6), 5, 1e-6);  // the speed order after the restart
+  // Subsystems of another kind refuse it.
+  SubmarineSubsystemsOptions other = bare();
+  SubmarineSubsystems different(other, "sub", 0, state_at(0));
+  BinaryWriter w;
+  straight.write_checkpoint(w);
+  BinaryReader r(w.bytes(), "test");
+  EXPECT_THROW(different.read_checkpoint(r), InputError);
 }
 
 TEST(SubmarineSubsystems, ControllersMayNotShareAPlane) {
