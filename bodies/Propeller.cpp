@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "bodies/FlowAngles.hpp"
 #include "core/Error.hpp"
 
 namespace oversea {
@@ -58,7 +59,7 @@ Real Propeller::revolutions(Real commanded_speed) const {
 }
 
 Real Propeller::incidence(const Vec6& velocity) {
-  return std::atan2(std::hypot(velocity(1), velocity(2)), velocity(0));
+  return flow_angles(velocity).incidence;
 }
 
 Real Propeller::advance_ratio(const Vec6& velocity, Real revolutions) const {

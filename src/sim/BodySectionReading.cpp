@@ -64,7 +64,10 @@ CoefficientHydrodynamicsOptions read_coefficient_model(const CaseSection& c, Rea
     const std::string vertical = c.required<std::string>("configuration");
     const std::string horizontal = c.optional<std::string>("horizontal_configuration", vertical);
     try {
-      for (const std::string& configuration : {vertical, horizontal}) {
+      const std::vector<std::string> configurations =
+          horizontal == vertical ? std::vector<std::string>{vertical}
+                                 : std::vector<std::string>{vertical, horizontal};
+      for (const std::string& configuration : configurations) {
         const CoefficientTable t = CoefficientTable::read_file(table.string(), configuration);
         for (const auto& [name, value] : t.subset(names))
           h.coefficients.emplace(name, value);  // the vertical plane's first

@@ -313,8 +313,8 @@ Json run_manoeuvre(const ManoeuvreCase& mc, const OutputDirectory& out, bool wri
     if (!failure.empty()) {
       write_file_atomically(out.root() / "history.csv", header + rows);
       std::ostringstream msg;
-      msg << "manoeuvre: step " << step << " (t = " << (step - 1) * mc.dt + mc.dt << " s) of '"
-          << name << "' failed: " << failure << " (the " << mc.options.integrator.corrector
+      msg << "manoeuvre: step " << step << " (t = " << step * mc.dt << " s) of '" << name
+          << "' failed: " << failure << " (the " << mc.options.integrator.corrector
           << " corrector diverged?); history.csv holds the steps up to the last good one";
       throw NumericalError(msg.str());
     }
