@@ -9,8 +9,8 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "grids/PolarGrid.hpp"
 #include "grids/WallClustering.hpp"
-#include "mesh/MeshBuilder.hpp"
 
 namespace oversea {
 namespace {
@@ -106,7 +106,39 @@ class OffsetDirections {
   std::vector<Real> m_alpha;
 };
 
+// First angle of a sector, θ measured from +y toward +z.
+Real sector_start(RevolutionSector sector) {
+  switch (sector) {
+    case RevolutionSector::full:
+    case RevolutionSector::z_positive:
+      return 0;
+    case RevolutionSector::y_positive:
+      return -pi / 2;
+    case RevolutionSector::y_negative:
+      return pi / 2;
+    case RevolutionSector::z_negative:
+      return pi;
+  }
+  return 0;
+}
+
 }  // namespace
+
+std::string to_string(RevolutionSector sector) {
+  switch (sector) {
+    case RevolutionSector::full:
+      return "full";
+    case RevolutionSector::y_positive:
+      return "y-positive";
+    case RevolutionSector::y_negative:
+      return "y-negative";
+    case RevolutionSector::z_positive:
+      return "z-positive";
+    case RevolutionSector::z_negative:
+      return "z-negative";
+  }
+  return "?";
+}
 
 GeneratedGrid make_body_of_revolution(const RadiusProfile& profile,
                                       const BodyOfRevolutionOptions& options,
@@ -212,114 +244,53 @@ GeneratedGrid make_body_of_revolution(const RadiusProfile& profile,
     }
     grid.notes.push_back(smoothing.str());
     std::ostringstream around;
-    around << "around: " << options.n_around << " cells; prisms at nose and tail";
+    around << "around: " << options.n_around << " cells"
+           << (options.sector == RevolutionSector::full
+                   ? ""
+                   : " over the half " + to_string(options.sector) + ", sides on patch symmetry")
+           << "; prisms at nose and tail";
     grid.notes.push_back(around.str());
   }
 
-  // Revolve. Point numbering per layer j: nose pole, rings of stations
-  // 1 … n_axial − 1 (n_around points each), tail pole.
+  // Revolve the meridian grid over the sector.
   const Index n_around = options.n_around;
-  const Index per_layer = 2 + (n_axial - 1) * n_around;
-  auto node = [&](Index i, Index j, Index k) -> Index {
-    const Index base = j * per_layer;
-    if (i == 0)
-      return base;
-    if (i == n_axial)
-      return base + per_layer - 1;
-    return base + 1 + (i - 1) * n_around + k % n_around;
-  };
-  std::vector<Real> cos_t(n_around), sin_t(n_around);
-  for (Index k = 0; k < n_around; ++k) {
-    cos_t[k] = std::cos(2 * pi * k / n_around);
-    sin_t[k] = std::sin(2 * pi * k / n_around);
+  const bool full = options.sector == RevolutionSector::full;
+  const Real theta_first = sector_start(options.sector);
+  const Real theta_span = full ? 2 * pi : pi;
+  std::vector<Real> cos_t(n_around + 1), sin_t(n_around + 1);
+  for (Index k = 0; k <= n_around; ++k) {
+    const Real theta = theta_first + theta_span * k / n_around;
+    cos_t[k] = std::cos(theta);
+    sin_t[k] = std::sin(theta);
   }
-  auto revolve = [&](const Vec2& q, Index k) {
-    return Vec3(q.x(), q.y() * cos_t[k], q.y() * sin_t[k]);
-  };
-
-  MeshBuilder builder;
-  for (Index j = 0; j <= n_radial; ++j) {
-    builder.add_point(Vec3(p[0][j].x(), 0, 0));
-    for (Index i = 1; i < n_axial; ++i) {
-      for (Index k = 0; k < n_around; ++k)
-        builder.add_point(revolve(p[i][j], k));
-    }
-    builder.add_point(Vec3(p[n_axial][j].x(), 0, 0));
-  }
-
-  // In 3-D, (meridian tangent t, outward direction, e_θ) is right-handed, so the
-  // meridian quad (i, j) → (i+1, j) → (i+1, j+1) → (i, j+1) at angle θ_k is a
-  // VTK hexahedron base whose normal points to θ_{k+1}. At the poles the quad
-  // collapses to the prism's triangles; VTK_WEDGE wants triangle (0, 1, 2)
-  // normal pointing away from (3, 4, 5).
-  for (Index j = 0; j < n_radial; ++j) {
-    for (Index i = 0; i < n_axial; ++i) {
-      for (Index k = 0; k < n_around; ++k) {
-        if (i == 0) {
-          const std::array<Index, 6> v = {node(0, j, 0),     node(1, j, k),
-                                          node(1, j, k + 1), node(0, j + 1, 0),
-                                          node(1, j + 1, k), node(1, j + 1, k + 1)};
-          builder.add_cell(CellShape::prism, v);
-        } else if (i + 1 == n_axial) {
-          const std::array<Index, 6> v = {node(n_axial, j, 0),   node(i, j, k + 1),
-                                          node(i, j, k),         node(n_axial, j + 1, 0),
-                                          node(i, j + 1, k + 1), node(i, j + 1, k)};
-          builder.add_cell(CellShape::prism, v);
-        } else {
-          const std::array<Index, 8> v = {node(i, j, k),
-                                          node(i + 1, j, k),
-                                          node(i + 1, j + 1, k),
-                                          node(i, j + 1, k),
-                                          node(i, j, k + 1),
-                                          node(i + 1, j, k + 1),
-                                          node(i + 1, j + 1, k + 1),
-                                          node(i, j + 1, k + 1)};
-          builder.add_cell(CellShape::hexahedron, v);
-        }
-      }
-    }
-  }
-
-  builder.declare_patch("wall");
-  builder.declare_patch("outer");
-  for (Index side = 0; side < 2; ++side) {
-    const Index j = side == 0 ? 0 : n_radial;
-    const std::string patch = side == 0 ? "wall" : "outer";
-    for (Index i = 0; i < n_axial; ++i) {
-      for (Index k = 0; k < n_around; ++k) {
-        if (i == 0) {
-          const std::array<Index, 3> f = {node(0, j, 0), node(1, j, k), node(1, j, k + 1)};
-          builder.add_boundary_face(f, patch);
-        } else if (i + 1 == n_axial) {
-          const std::array<Index, 3> f = {node(i, j, k), node(n_axial, j, 0), node(i, j, k + 1)};
-          builder.add_boundary_face(f, patch);
-        } else {
-          const std::array<Index, 4> f = {node(i, j, k), node(i + 1, j, k), node(i + 1, j, k + 1),
-                                          node(i, j, k + 1)};
-          builder.add_boundary_face(f, patch);
-        }
-      }
-    }
-  }
-  grid.topology = builder.build(grid_name);
-
-  // Body surface: the wall points (layer 0 numbering), outward. The quad
-  // (i, k) → (i, k+1) → (i+1, k+1) → (i+1, k) has normal e_θ × t, out of the body.
-  SurfaceMesh body;
-  body.name = grid_name;
-  body.points.assign(grid.topology.points.begin(), grid.topology.points.begin() + per_layer);
-  const Index nose = node(0, 0, 0), tail = node(n_axial, 0, 0);
-  for (Index k = 0; k < n_around; ++k) {
-    body.triangles.push_back({nose, node(1, 0, k + 1), node(1, 0, k)});
-    for (Index i = 1; i + 1 < n_axial; ++i) {
-      const Index a = node(i, 0, k), b = node(i, 0, k + 1), c = node(i + 1, 0, k + 1),
-                  e = node(i + 1, 0, k);
-      body.triangles.push_back({a, b, c});
-      body.triangles.push_back({a, c, e});
-    }
-    body.triangles.push_back({tail, node(n_axial - 1, 0, k), node(n_axial - 1, 0, k + 1)});
-  }
-  grid.body_surface = std::move(body);
+  PolarGridLayout layout;
+  layout.n_axial = n_axial;
+  layout.n_around = n_around;
+  layout.n_radial = n_radial;
+  layout.closed_ring = full;
+  layout.first_side_patch = layout.last_side_patch = "symmetry";
+  grid.topology = build_polar_grid(
+      layout,
+      [&](Index i, Index j, Index k) {
+        const Vec2& q = p[i][j];
+        if (i == 0 || i == n_axial)
+          return Vec3(q.x(), 0, 0);
+        return Vec3(q.x(), q.y() * cos_t[k], q.y() * sin_t[k]);
+      },
+      grid_name, where);
+  // The whole body, also for a sector (hole cutting needs it closed): the
+  // sector's wall points are every other ring point of it.
+  const Index n_whole = full ? n_around : 2 * n_around;
+  grid.body_surface = polar_surface(
+      n_axial, n_whole, true,
+      [&](Index i, Index k) {
+        const Vec2& q = p[i][0];
+        if (i == 0 || i == n_axial)
+          return Vec3(q.x(), 0, 0);
+        const Real theta = theta_first + 2 * pi * k / n_whole;
+        return Vec3(q.x(), q.y() * std::cos(theta), q.y() * std::sin(theta));
+      },
+      grid_name);
   return grid;
 }
 

@@ -12,6 +12,14 @@
 
 namespace oversea {
 
+/// Which part of the body the grid revolves over: all of it, or the half on
+/// one side of a symmetry plane through the axis (y = 0 or z = 0), whose two
+/// cut faces become the patch "symmetry". The body surface is always whole.
+enum class RevolutionSector { full, y_positive, y_negative, z_positive, z_negative };
+
+/// Case-file name of a sector: "full", "y-positive", …
+std::string to_string(RevolutionSector sector);
+
 /// Options of make_body_of_revolution. Lengths in metres.
 struct BodyOfRevolutionOptions {
   /// Meridian cells from nose to tail, distributed by arc length.
@@ -20,8 +28,10 @@ struct BodyOfRevolutionOptions {
   /// clustering toward nose and tail), at most arc_length/n_axial; 0 spaces the
   /// stations uniformly by arc length [m].
   Real end_spacing = 0.0;
-  /// Cells around the axis.
+  /// Cells around the axis (over the sector).
   Index n_around = 32;
+  /// The part of the revolution the grid covers.
+  RevolutionSector sector = RevolutionSector::full;
   /// Distance of the outer boundary from the wall, measured along the (curved)
   /// grid lines leaving the wall [m].
   Real outer_distance = 1.0;
@@ -44,9 +54,10 @@ struct BodyOfRevolutionOptions {
 };
 
 /// Builds the grid: n_axial · n_around · n_radial cells (2 · n_around · n_radial
-/// of them prisms at the poles), patches wall and outer. The body surface is the
-/// revolved meridian polyline (quads split in two, triangle fans at the poles),
-/// outward; its points are the wall points. Throws InputError naming the bad
+/// of them prisms at the poles), patches wall and outer (and symmetry for a
+/// half). The body surface is the whole revolved meridian polyline (quads
+/// split in two, triangle fans at the poles), outward; the wall points are
+/// among its points. Throws InputError naming the bad
 /// option, or if offset layers would cross (a meridian cell not strictly convex).
 GeneratedGrid make_body_of_revolution(const RadiusProfile& profile,
                                       const BodyOfRevolutionOptions& options,

@@ -6,6 +6,7 @@
 #include "grids/BodyOfRevolution.hpp"
 #include "grids/CartesianBox.hpp"
 #include "grids/CircleOGrid.hpp"
+#include "grids/ShipHullGrid.hpp"
 #include "grids/SphereOGrid.hpp"
 #include "grids/SubmarineMeridian.hpp"
 #include "grids/SuboffMeridian.hpp"
@@ -191,11 +192,76 @@ GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) 
   o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
   o.normal_smoothing =
       s.optional<double>("normal_smoothing", o.normal_smoothing, Range::non_negative());
+  const std::vector<RevolutionSector> sectors = {
+      RevolutionSector::full, RevolutionSector::y_positive, RevolutionSector::y_negative,
+      RevolutionSector::z_positive, RevolutionSector::z_negative};
+  std::vector<std::string> sector_names;
+  for (RevolutionSector sector : sectors)
+    sector_names.push_back(to_string(sector));
+  if (s.has("sector")) {
+    const std::string sector = s.choice("sector", sector_names);
+    for (RevolutionSector candidate : sectors) {
+      if (to_string(candidate) == sector)
+        o.sector = candidate;
+    }
+  }
   s.finish();
   GeneratedGrid grid = make_body_of_revolution(profile.profile, o, name);
   if (!profile.origin.empty())
     grid.notes.insert(grid.notes.begin(), profile.origin);
   return grid;
+}
+
+ShipHullForm read_ship_hull_form(const CaseSection& s) {
+  ShipHullFormOptions o;
+  o.length = s.optional<double>("length", o.length, Range::positive());
+  o.beam = s.optional<double>("beam", o.beam, Range::non_negative());
+  o.draught = s.optional<double>("draught", o.draught, Range::positive());
+  o.displacement = s.optional<double>("displacement", o.displacement, Range::positive());
+  o.density = s.optional<double>("density", o.density, Range::positive());
+  o.block_coefficient =
+      s.optional<double>("block_coefficient", o.block_coefficient, Range::between(0.3, 0.99));
+  o.section_exponent =
+      s.optional<double>("section_exponent", o.section_exponent, Range::between(2, 50));
+  o.entrance_share =
+      s.optional<double>("entrance_share", o.entrance_share, Range::between(0.05, 0.95));
+  o.bow_exponent = s.optional<double>("bow_exponent", o.bow_exponent, Range::between(1.5, 6));
+  o.stern_exponent = s.optional<double>("stern_exponent", o.stern_exponent, Range::between(1.5, 6));
+  o.forefoot_share =
+      s.optional<double>("forefoot_share", o.forefoot_share, Range::between(0.01, 1));
+  o.stern_rise_share =
+      s.optional<double>("stern_rise_share", o.stern_rise_share, Range::between(0.01, 1));
+  if (s.has("beam") && s.has("displacement")) {
+    throw InputError(s.where("displacement") + ": " + s.path() +
+                     ": give either beam or displacement (the beam is solved from it), not both");
+  }
+  s.finish();
+  try {
+    return ShipHullForm(o);
+  } catch (const InputError& e) {
+    throw InputError(s.where() + ": " + s.path() + ": " + e.what());
+  }
+}
+
+GeneratedGrid ship_hull(const CaseSection& s, const std::string& name) {
+  const ShipHullForm form = read_ship_hull_form(s.section("hull"));
+  ShipHullGridOptions o;
+  o.n_axial = s.required<int>("n_axial", Range::at_least(4));
+  o.n_around = s.required<int>("n_around", Range::at_least(2));
+  o.outer_distance = s.required<double>("outer_distance", Range::positive());
+  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
+  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  o.curvature_weight =
+      s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
+  if (s.has("sides")) {
+    const std::string sides = s.choice("sides", {"both", "y-positive", "y-negative"});
+    o.sides = sides == "both"         ? HullSides::both
+              : sides == "y-positive" ? HullSides::y_positive
+                                      : HullSides::y_negative;
+  }
+  s.finish();
+  return make_ship_hull_grid(form, o, name);
 }
 
 }  // namespace
@@ -208,6 +274,8 @@ std::vector<GridGeneratorEntry> grid_generators() {
       {"sphere-o-grid", "cubed-sphere O-grid about a sphere (no pole)", sphere_o_grid},
       {"body-of-revolution", "O-grid about a body of revolution r(x) about the x axis",
        body_of_revolution},
+      {"ship-hull", "grid about a full-form ship hull below the waterline (symmetry plane)",
+       ship_hull},
   };
 }
 

@@ -19,6 +19,8 @@ struct SurfaceMesh {
 
   /// Enclosed volume by the divergence theorem (positive when outward) [m³].
   Real enclosed_volume() const;
+  /// Centroid of the enclosed volume (the centre of buoyancy of a hull) [m].
+  Vec3 enclosed_centroid() const;
   /// Total area [m²].
   Real area() const;
   /// True when every edge is shared by exactly two triangles with opposite

@@ -26,6 +26,8 @@ std::string default_boundary_type(const std::string& patch) {
     return "wall";
   if (patch == "front" || patch == "back")
     return "empty";
+  if (patch == "symmetry" || patch == "waterplane" || patch == "centreplane")
+    return "symmetry";
   return "far-field";
 }
 

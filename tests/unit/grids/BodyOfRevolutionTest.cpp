@@ -196,6 +196,42 @@ TEST(BodyOfRevolution, SmoothingKeepsConcaveOffsetsFromCrossing) {
   }
 }
 
+TEST(BodyOfRevolution, HalfSectorsEndOnTheirSymmetryPlane) {
+  const RadiusProfile profile = RadiusProfile::spheroid(1.0, 0.4);
+  BodyOfRevolutionOptions whole_options = small_options();
+  whole_options.n_around *= 2;  // the halves' angular spacing
+  const GeneratedGrid whole = make_body_of_revolution(profile, whole_options, "hull");
+  for (RevolutionSector sector : {RevolutionSector::y_positive, RevolutionSector::y_negative,
+                                  RevolutionSector::z_positive, RevolutionSector::z_negative}) {
+    BodyOfRevolutionOptions o = small_options();
+    o.sector = sector;
+    const GeneratedGrid g = make_body_of_revolution(profile, o, "hull");
+    const MeshTopology& t = g.topology;
+    const Index n = o.n_axial, k = o.n_around, m = o.n_radial;
+    EXPECT_EQ(t.n_cells(), n * k * m);
+    EXPECT_EQ(t.n_points(), (2 + (n - 1) * (k + 1)) * (m + 1));
+    EXPECT_EQ(test::patch_size(t, "symmetry"), 2 * n * m) << to_string(sector);
+    const MeshGeometry geo = test::expect_valid_cells(t);
+    // The half lies on its side of the plane, and its cut faces on the plane.
+    const bool across_y =
+        sector == RevolutionSector::y_positive || sector == RevolutionSector::y_negative;
+    const Real side =
+        sector == RevolutionSector::y_positive || sector == RevolutionSector::z_positive ? 1.0
+                                                                                         : -1.0;
+    const int axis = across_y ? 1 : 2;
+    for (Index c = 0; c < t.n_cells(); ++c)
+      EXPECT_GT(side * geo.cell_centre[c][axis], 0.0) << to_string(sector);
+    const Patch& cut = t.patches[static_cast<std::size_t>(t.find_patch("symmetry"))];
+    for (Index f = cut.first_face; f < cut.first_face + cut.n_faces; ++f)
+      EXPECT_NEAR(geo.face_centre[f][axis], 0.0, 1e-12) << to_string(sector);
+    // Half the whole grid's volume; the body surface is the whole body.
+    EXPECT_NEAR(test::total_volume(geo), 0.5 * test::total_volume(compute_geometry(whole.topology)),
+                1e-12);
+    test::expect_closed_outward(*g.body_surface);
+    EXPECT_NEAR(g.body_surface->enclosed_volume(), whole.body_surface->enclosed_volume(), 1e-12);
+  }
+}
+
 TEST(BodyOfRevolution, BadOptionsAreInputErrors) {
   using test::expect_input_error;
   const RadiusProfile profile = RadiusProfile::spheroid(1.0, 0.4);

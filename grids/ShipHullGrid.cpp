@@ -1,0 +1,241 @@
+#include "grids/ShipHullGrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+#include <vector>
+
+#include "core/Error.hpp"
+#include "grids/PolarGrid.hpp"
+#include "grids/WallClustering.hpp"
+
+namespace oversea {
+namespace {
+
+constexpr Real pi = std::numbers::pi;
+constexpr int k_samples = 8192;
+
+void validate(const ShipHullGridOptions& o, const std::string& where) {
+  std::ostringstream m;
+  if (o.n_axial < 4) {
+    m << "n_axial (" << o.n_axial << ") must be at least 4";
+  } else if (o.n_around < 2) {
+    m << "n_around (" << o.n_around << ") must be at least 2";
+  } else if (!(std::isfinite(o.outer_distance) && o.outer_distance > 0)) {
+    m << "outer_distance (" << o.outer_distance << " m) must be positive";
+  } else if (o.n_radial < 0) {
+    m << "n_radial (" << o.n_radial << ") must be 0 (derive from growth_ratio) or positive";
+  } else if (!(o.curvature_weight >= 0 && o.curvature_weight < 1)) {
+    m << "curvature_weight (" << o.curvature_weight << ") must lie in [0, 1)";
+  } else {
+    return;
+  }
+  throw InputError(where + m.str());
+}
+
+// t^a / (t^a + (1 − t)^a): samples a parameter densely at both ends, where
+// the hull's slopes are singular like a power of the distance to the end.
+Real end_graded(Real t, Real a) {
+  const Real u = std::pow(t, a), v = std::pow(1 - t, a);
+  return u / (u + v);
+}
+
+// Inverts a sampled, nondecreasing measure m(τ_q) (m[0] = 0, m.back() = 1):
+// the parameters τ where m = k / n, k = 0 … n, linear between samples.
+std::vector<Real> equal_measure(const std::vector<Real>& tau, const std::vector<Real>& m, Index n) {
+  std::vector<Real> out(static_cast<std::size_t>(n + 1));
+  std::size_t q = 0;
+  for (Index k = 0; k <= n; ++k) {
+    const Real target = static_cast<Real>(k) / static_cast<Real>(n);
+    while (q + 2 < m.size() && m[q + 1] < target)
+      ++q;
+    const Real span = m[q + 1] - m[q];
+    const Real w = span > 0 ? std::clamp((target - m[q]) / span, 0.0, 1.0) : 0.0;
+    out[k] = tau[q] + w * (tau[q + 1] - tau[q]);
+  }
+  out.front() = tau.front();
+  out.back() = tau.back();
+  return out;
+}
+
+// Normal angle of a curve (s, f(s)) with outward normal (−f', 1): π where the
+// slope is +∞, π/2 where it is flat, 0 where it is −∞.
+Real normal_angle(Real slope) {
+  return std::atan2(1.0, -slope);
+}
+
+// Stations x_i from bow to stern, spaced by a blend of length and of the
+// turning of the waterline in plan and of the keel in profile.
+std::vector<Real> stations(const ShipHullForm& form, Index n_axial, Real weight, Real grading) {
+  const Real length = form.length();
+  std::vector<Real> x(k_samples + 1), m(k_samples + 1);
+  for (int q = 0; q <= k_samples; ++q) {
+    x[q] = length * end_graded(static_cast<Real>(q) / k_samples, grading);
+    Real turned = 0;
+    if (q == k_samples) {
+      turned = 2 * pi;
+    } else if (q > 0) {
+      turned = (pi - normal_angle(form.half_breadth_slope(x[q]))) +
+               (pi - normal_angle(form.depth_slope(x[q])));
+    }
+    m[q] = weight * turned / (2 * pi) + (1 - weight) * x[q] / length;
+  }
+  for (int q = 1; q <= k_samples; ++q)
+    m[q] = std::max(m[q], m[q - 1]);  // round-off in the angles
+  return equal_measure(x, m, n_axial);
+}
+
+// Section angles θ_k ∈ [0, π] at station x, k = 0 … n_whole, spaced by a
+// blend of arc length and of the turning of the section's normal. The share
+// by length shrinks with the section toward the poles: there the whole
+// section is smaller than the outer layers' distance from it, and points
+// spaced along its nearly flat sides, whose normals hardly differ, would stay
+// bunched in the offset layers while the bilge's normals fan out.
+std::vector<Real> section_angles(const ShipHullForm& form, Real x, Index n_whole,
+                                 Real curvature_weight) {
+  const Real size = form.half_breadth(x) / (0.5 * form.beam()) * form.depth(x) / form.draught();
+  const Real weight = 1 - (1 - curvature_weight) * size;
+  const Real n = form.section_exponent(x);
+  const Real grading = std::max(1.0, n / 2);
+  std::vector<Real> theta(2 * k_samples + 1), s(2 * k_samples + 1), m(2 * k_samples + 1);
+  for (int q = 0; q <= 2 * k_samples; ++q) {
+    const Real t = static_cast<Real>(q) / k_samples;  // two quadrants, graded in each
+    theta[q] = t <= 1 ? 0.5 * pi * end_graded(t, grading)
+                      : 0.5 * pi + 0.5 * pi * end_graded(t - 1, grading);
+  }
+  theta[k_samples] = 0.5 * pi;
+  theta.back() = pi;
+  Vec3 previous = form.point(x, 0.0);
+  s[0] = 0;
+  std::vector<Real> beta(theta.size());
+  for (std::size_t q = 0; q < theta.size(); ++q) {
+    const Vec3 p = form.point(x, theta[q]);
+    if (q > 0)
+      s[q] = s[q - 1] + (p - previous).norm();
+    previous = p;
+    const Vec3 normal = form.normal(x, theta[q]);
+    beta[q] = std::atan2(normal.z(), normal.y());
+  }
+  beta.front() = 0;
+  beta[k_samples] = 0.5 * pi;
+  beta.back() = pi;
+  for (std::size_t q = 0; q < theta.size(); ++q) {
+    m[q] = weight * beta[q] / pi + (1 - weight) * s[q] / s.back();
+    if (q > 0)
+      m[q] = std::max(m[q], m[q - 1]);
+  }
+  return equal_measure(theta, m, n_whole);
+}
+
+}  // namespace
+
+std::string to_string(HullSides sides) {
+  switch (sides) {
+    case HullSides::both:
+      return "both";
+    case HullSides::y_positive:
+      return "y-positive";
+    case HullSides::y_negative:
+      return "y-negative";
+  }
+  return "?";
+}
+
+GeneratedGrid make_ship_hull_grid(const ShipHullForm& form, const ShipHullGridOptions& options,
+                                  const std::string& grid_name) {
+  const std::string where = "grid '" + grid_name + "': ";
+  validate(options, where);
+  GeneratedGrid grid;
+
+  const Index n_axial = options.n_axial;
+  const bool one_side = options.sides != HullSides::both;
+  const Index n_whole = one_side ? 2 * options.n_around : options.n_around;
+  const Index k_first = options.sides == HullSides::y_negative ? options.n_around : 0;
+  const std::vector<Real> x =
+      stations(form, n_axial, options.curvature_weight, std::max(2.0, form.largest_end_exponent()));
+  std::vector<std::vector<Real>> theta(static_cast<std::size_t>(n_axial + 1));
+  for (Index i = 1; i < n_axial; ++i)
+    theta[i] = section_angles(form, x[i], n_whole, options.curvature_weight);
+
+  const WallClustering layers =
+      options.n_radial > 0
+          ? clustering_by_count(options.outer_distance, options.first_cell_height, options.n_radial,
+                                where + "normal layers: ")
+          : clustering_by_max_ratio(options.outer_distance, options.first_cell_height,
+                                    options.growth_ratio, where + "normal layers: ");
+  const std::vector<Real> d = layers.coordinates();
+
+  auto wall = [&](Index i, Index k_whole) -> std::pair<Vec3, Vec3> {
+    if (i == 0 || i == n_axial) {
+      const Real xi = i == 0 ? 0.0 : form.length();
+      return {Vec3(xi, 0, 0), form.normal(xi, 0.0)};
+    }
+    const Real t = theta[i][k_whole];
+    return {form.point(x[i], t), form.normal(x[i], t)};
+  };
+
+  PolarGridLayout layout;
+  layout.n_axial = n_axial;
+  layout.n_around = options.n_around;
+  layout.n_radial = layers.n_layers();
+  layout.closed_ring = false;
+  layout.first_side_patch = options.sides == HullSides::y_negative ? "centreplane" : "waterplane";
+  layout.last_side_patch = options.sides == HullSides::y_positive ? "centreplane" : "waterplane";
+  grid.topology = build_polar_grid(
+      layout,
+      [&](Index i, Index j, Index k) {
+        const auto [p, n] = wall(i, k_first + k);
+        return Vec3(p + d[j] * n);
+      },
+      grid_name, where);
+
+  // The whole hull, both sides, then its waterplane: the waterline points
+  // (k = 0 and n_whole) of every station, joined across.
+  SurfaceMesh body = polar_surface(
+      n_axial, n_whole, false, [&](Index i, Index k) { return wall(i, k).first; }, grid_name);
+  const Real wetted_area = body.area();
+  auto waterline = [&](Index i, Index k) { return 1 + (i - 1) * (n_whole + 1) + k; };
+  const Index bow = 0, stern = static_cast<Index>(body.points.size()) - 1;
+  auto add_lid = [&](std::array<Index, 3> t) {
+    const Vec3 normal =
+        (body.points[t[1]] - body.points[t[0]]).cross(body.points[t[2]] - body.points[t[0]]);
+    if (normal.z() > 0)  // out of the hull is up, −z
+      std::swap(t[1], t[2]);
+    body.triangles.push_back(t);
+  };
+  add_lid({bow, waterline(1, 0), waterline(1, n_whole)});
+  for (Index i = 1; i + 1 < n_axial; ++i) {
+    add_lid({waterline(i, 0), waterline(i + 1, 0), waterline(i + 1, n_whole)});
+    add_lid({waterline(i, 0), waterline(i + 1, n_whole), waterline(i, n_whole)});
+  }
+  add_lid({stern, waterline(n_axial - 1, 0), waterline(n_axial - 1, n_whole)});
+  const Real volume = body.enclosed_volume();
+  const Vec3 cb = body.enclosed_centroid();
+  grid.body_surface = std::move(body);
+
+  std::ostringstream layer_note, station_note, body_note;
+  grid.notes.push_back(form.describe());
+  station_note << "stations: " << n_axial << " bow to stern, " << options.n_around
+               << " cells around "
+               << (one_side ? "the " + to_string(options.sides) + " half of " : "")
+               << "each section, spaced " << options.curvature_weight
+               << " by the turning of the wall normal and the rest by length; prisms at the "
+               << "poles";
+  grid.notes.push_back(station_note.str());
+  layer_note << "normal layers: " << layers.describe() << " over " << options.outer_distance
+             << " m along the exact wall normals";
+  if (options.n_radial == 0)
+    layer_note << " (requested growth ratio <= " << options.growth_ratio << ")";
+  grid.notes.push_back(layer_note.str());
+  body_note << std::setprecision(6) << "hull surface (both sides): wetted area " << wetted_area
+            << " m^2, volume " << volume << " m^3 (form " << form.volume()
+            << " m^3), centre of buoyancy (" << cb.x() << ", " << cb.y() << ", " << cb.z()
+            << ") m (form (" << form.centre_of_buoyancy().x() << ", 0, "
+            << form.centre_of_buoyancy().z() << ") m)";
+  grid.notes.push_back(body_note.str());
+  return grid;
+}
+
+}  // namespace oversea

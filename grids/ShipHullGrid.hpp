@@ -1,0 +1,55 @@
+#pragma once
+// Body-fitted grid about a ship hull below its waterline (ShipHullForm): the
+// wall is offset along its exact normals with wall-clustered layers (the hull
+// is convex, so the layers cannot cross; the outer boundary is its parallel
+// surface), over the half section under the waterline or the quarter on one
+// side of the centreplane. The waterline plane z = 0, the sea surface, is a
+// symmetry plane: the grid's faces there form the patch "waterplane" (and the
+// cut at y = 0 the patch "centreplane"). Stations and points around each
+// section are spaced by a blend of arc length and of the turning of the wall
+// normal, so the bilge and the ends get cells where the outer layers fan out.
+
+#include <string>
+
+#include "core/Types.hpp"
+#include "grids/GeneratedGrid.hpp"
+#include "grids/ShipHullForm.hpp"
+
+namespace oversea {
+
+/// The part of the section the grid covers.
+enum class HullSides { both, y_positive, y_negative };
+
+/// Case-file name of a side: "both", "y-positive", "y-negative".
+std::string to_string(HullSides sides);
+
+/// Options of make_ship_hull_grid. Lengths in metres.
+struct ShipHullGridOptions {
+  /// Stations from bow pole to stern pole.
+  Index n_axial = 96;
+  /// Cells around the part of the section covered (θ ∈ [0, π] for both
+  /// sides, half of it for one).
+  Index n_around = 32;
+  /// Distance of the outer boundary from the wall [m].
+  Real outer_distance = 20.0;
+  /// Size of the cells touching the wall, normal to it [m].
+  Real first_cell_height = 0.05;
+  /// Largest growth ratio between neighbouring layers (when n_radial = 0) [-].
+  Real growth_ratio = 1.2;
+  /// Layers from wall to outer boundary; 0 takes the fewest growth_ratio allows.
+  Index n_radial = 0;
+  /// Share of the stations and section points spaced by the turning of the
+  /// wall normal rather than by length, in [0, 1) [-].
+  Real curvature_weight = 0.5;
+  HullSides sides = HullSides::both;
+};
+
+/// Builds the grid (patches wall, outer, waterplane and, for one side,
+/// centreplane) and the closed body surface: the whole hull below the
+/// waterline, both sides, closed by its waterplane, outward. Notes give the
+/// form, the layers, the wetted area and the centre of buoyancy. Throws
+/// InputError naming the option, or the cell where layers would cross.
+GeneratedGrid make_ship_hull_grid(const ShipHullForm& form, const ShipHullGridOptions& options,
+                                  const std::string& grid_name);
+
+}  // namespace oversea
