@@ -157,11 +157,8 @@ GeneratedGrid make_body_of_revolution(const RadiusProfile& profile,
   const std::vector<Real> s = axial.coordinates();
 
   const WallClustering layers =
-      options.n_radial > 0
-          ? clustering_by_count(options.outer_distance, options.first_cell_height, options.n_radial,
-                                where + "normal layers: ")
-          : clustering_by_max_ratio(options.outer_distance, options.first_cell_height,
-                                    options.growth_ratio, where + "normal layers: ");
+      wall_normal_layers(options.outer_distance, options.first_cell_height, options.growth_ratio,
+                         options.n_radial, where + "normal layers: ");
   const Index n_radial = layers.n_layers();
   const std::vector<Real> d = layers.coordinates();
 
@@ -280,9 +277,12 @@ GeneratedGrid make_body_of_revolution(const RadiusProfile& profile,
       grid_name, where);
   // The whole body, also for a sector (hole cutting needs it closed): the
   // sector's wall points are every other ring point of it.
-  const Index n_whole = full ? n_around : 2 * n_around;
+  PolarGridLayout whole = layout;
+  whole.n_around = full ? n_around : 2 * n_around;
+  whole.closed_ring = true;
+  const Index n_whole = whole.n_around;
   grid.body_surface = polar_surface(
-      n_axial, n_whole, true,
+      whole,
       [&](Index i, Index k) {
         const Vec2& q = p[i][0];
         if (i == 0 || i == n_axial)

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "grids/AppendageGrid.hpp"
 #include "grids/BodyOfRevolution.hpp"
 #include "grids/CartesianBox.hpp"
 #include "grids/CircleOGrid.hpp"
@@ -109,6 +110,15 @@ GeneratedGrid sphere_o_grid(const CaseSection& s, const std::string& name) {
   return make_sphere_o_grid(o, name);
 }
 
+// The wall-normal layer keys the body grids share.
+template <class Options>
+void read_wall_layers(const CaseSection& s, Options& o) {
+  o.outer_distance = s.required<double>("outer_distance", Range::positive());
+  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
+  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+}
+
 // A meridian read from `profile`, with a note on where it comes from for the
 // grid's log (the table's own description says only how it is sampled).
 struct ProfileReading {
@@ -116,10 +126,10 @@ struct ProfileReading {
   std::string origin;
 };
 
-// Runs a meridian builder, prefixing its errors (relations between options,
+// Runs a meridian or form builder, prefixing its errors (relations between options,
 // which the key ranges cannot express) with the section's position.
 template <class Build>
-RadiusProfile build_at(const CaseSection& s, Build&& build) {
+auto build_at(const CaseSection& s, Build&& build) {
   try {
     return build();
   } catch (const InputError& e) {
@@ -185,11 +195,8 @@ GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) 
   const ProfileReading profile = read_profile(s.section("profile"));
   o.n_axial = s.required<int>("n_axial", Range::at_least(2));
   o.n_around = s.required<int>("n_around", Range::at_least(3));
-  o.outer_distance = s.required<double>("outer_distance", Range::positive());
-  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+  read_wall_layers(s, o);
   o.end_spacing = s.optional<double>("end_spacing", 0.0, Range::non_negative());
-  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
-  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
   o.normal_smoothing =
       s.optional<double>("normal_smoothing", o.normal_smoothing, Range::non_negative());
   const std::vector<RevolutionSector> sectors = {
@@ -236,11 +243,7 @@ ShipHullForm read_ship_hull_form(const CaseSection& s) {
                      ": give either beam or displacement (the beam is solved from it), not both");
   }
   s.finish();
-  try {
-    return ShipHullForm(o);
-  } catch (const InputError& e) {
-    throw InputError(s.where() + ": " + s.path() + ": " + e.what());
-  }
+  return build_at(s, [&] { return ShipHullForm(o); });
 }
 
 GeneratedGrid ship_hull(const CaseSection& s, const std::string& name) {
@@ -248,10 +251,7 @@ GeneratedGrid ship_hull(const CaseSection& s, const std::string& name) {
   ShipHullGridOptions o;
   o.n_axial = s.required<int>("n_axial", Range::at_least(4));
   o.n_around = s.required<int>("n_around", Range::at_least(2));
-  o.outer_distance = s.required<double>("outer_distance", Range::positive());
-  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
-  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
-  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  read_wall_layers(s, o);
   o.curvature_weight =
       s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
   if (s.has("sides")) {
@@ -262,6 +262,32 @@ GeneratedGrid ship_hull(const CaseSection& s, const std::string& name) {
   }
   s.finish();
   return make_ship_hull_grid(form, o, name);
+}
+
+AppendageForm read_appendage_form(const CaseSection& s) {
+  AppendageFormOptions o;
+  o.chord = s.required<double>("chord", Range::positive());
+  o.thickness_ratio = s.required<double>("thickness_ratio", Range::between(0.04, 0.4));
+  o.span = s.required<double>("span", Range::positive());
+  o.taper = s.optional<double>("taper", o.taper, Range::between(0.2, 1.5));
+  o.tip_cap = s.optional<double>("tip_cap", o.tip_cap, Range::non_negative());
+  o.root_depth = s.optional<double>("root_depth", o.root_depth, Range::non_negative());
+  o.trailing_edge_radius = s.optional<double>("trailing_edge_radius", o.trailing_edge_radius,
+                                              Range::between(1e-4, 0.02));
+  s.finish();
+  return build_at(s, [&] { return AppendageForm(o); });
+}
+
+GeneratedGrid naca_appendage(const CaseSection& s, const std::string& name) {
+  const AppendageForm form = read_appendage_form(s.section("section"));
+  AppendageGridOptions o;
+  o.n_span = s.required<int>("n_span", Range::at_least(4));
+  o.n_around = s.required<int>("n_around", Range::at_least(8));
+  read_wall_layers(s, o);
+  o.curvature_weight =
+      s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
+  s.finish();
+  return make_appendage_grid(form, o, name);
 }
 
 }  // namespace
@@ -276,6 +302,8 @@ std::vector<GridGeneratorEntry> grid_generators() {
        body_of_revolution},
       {"ship-hull", "grid about a full-form ship hull below the waterline (symmetry plane)",
        ship_hull},
+      {"naca-appendage", "O-grid about a sail or fin: a NACA section along its span, capped",
+       naca_appendage},
   };
 }
 

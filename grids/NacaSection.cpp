@@ -29,6 +29,15 @@ Real naca_half_thickness(Real x, Real t, bool closed) {
           last_coefficient(closed) * x * x * x * x);
 }
 
+Real naca_half_thickness_slope(Real x, Real t, bool closed) {
+  require_thickness(t);
+  if (!(x > 0 && x <= 1))
+    throw InputError("NACA section: the slope needs x/c in (0, 1], got " + std::to_string(x));
+  return 5 * t *
+         (0.5 * 0.2969 / std::sqrt(x) - 0.1260 - 2 * 0.3516 * x + 3 * 0.2843 * x * x -
+          4 * last_coefficient(closed) * x * x * x);
+}
+
 Real naca_section_area(Real t, bool closed) {
   require_thickness(t);
   // ∫₀¹ x^½ = 2/3, x = 1/2, x² = 1/3, x³ = 1/4, x⁴ = 1/5.

@@ -16,6 +16,10 @@ namespace oversea {
 /// InputError unless 0 < t < 1 and 0 ≤ x ≤ 1.
 Real naca_half_thickness(Real x, Real thickness_ratio, bool closed_trailing_edge = false);
 
+/// Slope d(y_t/c)/d(x/c) of the half-thickness at x/c = `x` in (0, 1] (it is
+/// infinite at the leading edge). InputError as naca_half_thickness.
+Real naca_half_thickness_slope(Real x, Real thickness_ratio, bool closed_trailing_edge = false);
+
 /// Cross-section area over c² of the section, ∫₀¹ 2 y_t dx in closed form
 /// (0.68508 t as published, 0.68088 t closed).
 Real naca_section_area(Real thickness_ratio, bool closed_trailing_edge = false);

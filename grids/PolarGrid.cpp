@@ -1,5 +1,6 @@
 #include "grids/PolarGrid.hpp"
 
+#include <algorithm>
 #include <array>
 #include <sstream>
 
@@ -10,7 +11,9 @@ namespace oversea {
 namespace {
 
 // The three edges leaving each corner of a VTK hexahedron and wedge, ordered
-// so that their triple product is the corner's (positive) volume.
+// so that their triple product is the corner's (positive) volume. A fold's
+// end cells have two faces in one plane, so a flat corner (zero to
+// round-off) is allowed; an inverted one is not.
 constexpr std::array<std::array<int, 4>, 8> k_hex_corners = {{{0, 1, 3, 4},
                                                               {1, 2, 0, 5},
                                                               {2, 3, 1, 6},
@@ -23,12 +26,12 @@ constexpr std::array<std::array<int, 4>, 6> k_wedge_corners = {
     {{0, 2, 1, 3}, {1, 0, 2, 4}, {2, 1, 0, 5}, {3, 4, 5, 0}, {4, 5, 3, 1}, {5, 3, 4, 2}}};
 
 template <std::size_t N, std::size_t C>
-bool corners_positive(const std::array<Index, N>& v, const std::vector<Vec3>& points,
-                      const std::array<std::array<int, 4>, C>& corners) {
+bool corners_not_inverted(const std::array<Index, N>& v, const std::vector<Vec3>& points,
+                          const std::array<std::array<int, 4>, C>& corners) {
   for (const auto& c : corners) {
     const Vec3& o = points[v[c[0]]];
     const Vec3 a = points[v[c[1]]] - o, b = points[v[c[2]]] - o, e = points[v[c[3]]] - o;
-    if (!(a.cross(b).dot(e) > 0))
+    if (!(a.cross(b).dot(e) >= -1e-10 * a.norm() * b.norm() * e.norm()))
       return false;
   }
   return true;
@@ -39,42 +42,68 @@ class Numbering {
   explicit Numbering(const PolarGridLayout& l)
       : m_l(l),
         m_ring(l.closed_ring ? l.n_around : l.n_around + 1),
-        m_per_layer(2 + (l.n_axial - 1) * m_ring) {}
+        m_first(end_points(l.first_end)),
+        m_last(end_points(l.last_end)),
+        m_per_layer(m_first + m_last + (l.n_axial - 1) * m_ring) {}
 
   Index per_layer() const { return m_per_layer; }
   Index ring() const { return m_ring; }
+  /// Distinct points of station i in a layer.
+  Index station_points(Index i) const {
+    return i == 0 ? m_first : i == m_l.n_axial ? m_last : m_ring;
+  }
 
   Index operator()(Index i, Index j, Index k) const {
     const Index base = j * m_per_layer;
     if (i == 0)
-      return base;
+      return base + end_index(m_l.first_end, k);
     if (i == m_l.n_axial)
-      return base + m_per_layer - 1;
-    return base + 1 + (i - 1) * m_ring + (m_l.closed_ring ? k % m_l.n_around : k);
+      return base + m_first + (m_l.n_axial - 1) * m_ring + end_index(m_l.last_end, k);
+    return base + m_first + (i - 1) * m_ring + (m_l.closed_ring ? k % m_l.n_around : k);
   }
 
  private:
+  Index end_points(PolarEnd end) const { return end == PolarEnd::pole ? 1 : m_l.n_around / 2 + 1; }
+  // A fold identifies k with n_around − k.
+  Index end_index(PolarEnd end, Index k) const {
+    if (end == PolarEnd::pole)
+      return 0;
+    const Index wrapped = k % m_l.n_around;
+    return std::min(wrapped, m_l.n_around - wrapped);
+  }
+
   const PolarGridLayout& m_l;
-  Index m_ring, m_per_layer;
+  Index m_ring, m_first, m_last, m_per_layer;
 };
+
+bool is_pole(const PolarGridLayout& l, Index i) {
+  return (i == 0 && l.first_end == PolarEnd::pole) ||
+         (i == l.n_axial && l.last_end == PolarEnd::pole);
+}
+
+void check_layout(const PolarGridLayout& l) {
+  const bool folds = l.first_end == PolarEnd::fold || l.last_end == PolarEnd::fold;
+  if (l.n_axial < 2 || l.n_around < (l.closed_ring ? 3 : 1) ||
+      (folds && (!l.closed_ring || l.n_around % 2 != 0)))
+    throw std::logic_error("polar grid: too few cells, or a fold on an open or odd ring");
+}
 
 }  // namespace
 
 MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
                               const std::string& grid_name, const std::string& where) {
-  if (l.n_axial < 2 || l.n_around < (l.closed_ring ? 3 : 1) || l.n_radial < 1)
-    throw std::logic_error("build_polar_grid: too few cells");
+  check_layout(l);
+  if (l.n_radial < 1)
+    throw std::logic_error("build_polar_grid: no layers");
   const Numbering node(l);
   MeshBuilder builder;
   std::vector<Vec3> points;
   points.reserve(static_cast<std::size_t>((l.n_radial + 1) * node.per_layer()));
   for (Index j = 0; j <= l.n_radial; ++j) {
-    points.push_back(point(0, j, 0));
-    for (Index i = 1; i < l.n_axial; ++i) {
-      for (Index k = 0; k < node.ring(); ++k)
+    for (Index i = 0; i <= l.n_axial; ++i) {
+      for (Index k = 0; k < node.station_points(i); ++k)
         points.push_back(point(i, j, k));
     }
-    points.push_back(point(l.n_axial, j, 0));
   }
   for (const Vec3& p : points)
     builder.add_point(p);
@@ -92,7 +121,7 @@ MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
   for (Index j = 0; j < l.n_radial; ++j) {
     for (Index i = 0; i < l.n_axial; ++i) {
       for (Index k = 0; k < l.n_around; ++k) {
-        if (i == 0 || i + 1 == l.n_axial) {
+        if (is_pole(l, i) || is_pole(l, i + 1)) {
           const Index pole = i == 0 ? 0 : l.n_axial;
           const Index ring = i == 0 ? 1 : i;
           // The wedge's first triangle must face away from the second; the
@@ -101,7 +130,7 @@ MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
           const std::array<Index, 6> v = {node(pole, j, 0),     node(ring, j, a),
                                           node(ring, j, b),     node(pole, j + 1, 0),
                                           node(ring, j + 1, a), node(ring, j + 1, b)};
-          if (!corners_positive(v, points, k_wedge_corners))
+          if (!corners_not_inverted(v, points, k_wedge_corners))
             folded(i, j, k, (points[v[0]] + points[v[1]] + points[v[2]] + points[v[4]]) / 4);
           builder.add_cell(CellShape::prism, v);
         } else {
@@ -113,7 +142,7 @@ MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
                                           node(i + 1, j, k + 1),
                                           node(i + 1, j + 1, k + 1),
                                           node(i, j + 1, k + 1)};
-          if (!corners_positive(v, points, k_hex_corners))
+          if (!corners_not_inverted(v, points, k_hex_corners))
             folded(i, j, k, (points[v[0]] + points[v[6]]) / 2);
           builder.add_cell(CellShape::hexahedron, v);
         }
@@ -128,10 +157,10 @@ MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
     const std::string patch = side == 0 ? "wall" : "outer";
     for (Index i = 0; i < l.n_axial; ++i) {
       for (Index k = 0; k < l.n_around; ++k) {
-        if (i == 0) {
+        if (is_pole(l, i)) {
           const std::array<Index, 3> f = {node(0, j, 0), node(1, j, k), node(1, j, k + 1)};
           builder.add_boundary_face(f, patch);
-        } else if (i + 1 == l.n_axial) {
+        } else if (is_pole(l, i + 1)) {
           const std::array<Index, 3> f = {node(i, j, k), node(l.n_axial, j, 0), node(i, j, k + 1)};
           builder.add_boundary_face(f, patch);
         } else {
@@ -159,35 +188,34 @@ MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
   return builder.build(grid_name);
 }
 
-SurfaceMesh polar_surface(Index n_axial, Index n_around, bool closed_ring,
+SurfaceMesh polar_surface(const PolarGridLayout& layout,
                           const std::function<Vec3(Index i, Index k)>& point,
                           const std::string& name) {
-  PolarGridLayout layout;
-  layout.n_axial = n_axial;
-  layout.n_around = n_around;
-  layout.closed_ring = closed_ring;
+  check_layout(layout);
   const Numbering node(layout);
+  const Index n_axial = layout.n_axial;
   SurfaceMesh body;
   body.name = name;
   body.points.reserve(static_cast<std::size_t>(node.per_layer()));
-  body.points.push_back(point(0, 0));
-  for (Index i = 1; i < n_axial; ++i) {
-    for (Index k = 0; k < node.ring(); ++k)
+  for (Index i = 0; i <= n_axial; ++i) {
+    for (Index k = 0; k < node.station_points(i); ++k)
       body.points.push_back(point(i, k));
   }
-  body.points.push_back(point(n_axial, 0));
   // The quad (i, k) → (i, k+1) → (i+1, k+1) → (i+1, k) has normal e × t, out
-  // of the body.
-  const Index first = node(0, 0, 0), last = node(n_axial, 0, 0);
-  for (Index k = 0; k < n_around; ++k) {
-    body.triangles.push_back({first, node(1, 0, k + 1), node(1, 0, k)});
-    for (Index i = 1; i + 1 < n_axial; ++i) {
+  // of the body; at a pole it is a triangle.
+  for (Index k = 0; k < layout.n_around; ++k) {
+    for (Index i = 0; i < n_axial; ++i) {
       const Index a = node(i, 0, k), b = node(i, 0, k + 1), c = node(i + 1, 0, k + 1),
                   e = node(i + 1, 0, k);
-      body.triangles.push_back({a, b, c});
-      body.triangles.push_back({a, c, e});
+      if (is_pole(layout, i)) {
+        body.triangles.push_back({a, c, e});
+      } else if (is_pole(layout, i + 1)) {
+        body.triangles.push_back({a, b, c});
+      } else {
+        body.triangles.push_back({a, b, c});
+        body.triangles.push_back({a, c, e});
+      }
     }
-    body.triangles.push_back({last, node(n_axial - 1, 0, k), node(n_axial - 1, 0, k + 1)});
   }
   return body;
 }

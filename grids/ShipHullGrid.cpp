@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/Error.hpp"
+#include "grids/EqualMeasure.hpp"
 #include "grids/PolarGrid.hpp"
 #include "grids/WallClustering.hpp"
 
@@ -33,31 +34,6 @@ void validate(const ShipHullGridOptions& o, const std::string& where) {
     return;
   }
   throw InputError(where + m.str());
-}
-
-// t^a / (t^a + (1 − t)^a): samples a parameter densely at both ends, where
-// the hull's slopes are singular like a power of the distance to the end.
-Real end_graded(Real t, Real a) {
-  const Real u = std::pow(t, a), v = std::pow(1 - t, a);
-  return u / (u + v);
-}
-
-// Inverts a sampled, nondecreasing measure m(τ_q) (m[0] = 0, m.back() = 1):
-// the parameters τ where m = k / n, k = 0 … n, linear between samples.
-std::vector<Real> equal_measure(const std::vector<Real>& tau, const std::vector<Real>& m, Index n) {
-  std::vector<Real> out(static_cast<std::size_t>(n + 1));
-  std::size_t q = 0;
-  for (Index k = 0; k <= n; ++k) {
-    const Real target = static_cast<Real>(k) / static_cast<Real>(n);
-    while (q + 2 < m.size() && m[q + 1] < target)
-      ++q;
-    const Real span = m[q + 1] - m[q];
-    const Real w = span > 0 ? std::clamp((target - m[q]) / span, 0.0, 1.0) : 0.0;
-    out[k] = tau[q] + w * (tau[q + 1] - tau[q]);
-  }
-  out.front() = tau.front();
-  out.back() = tau.back();
-  return out;
 }
 
 // Normal angle of a curve (s, f(s)) with outward normal (−f', 1): π where the
@@ -160,11 +136,8 @@ GeneratedGrid make_ship_hull_grid(const ShipHullForm& form, const ShipHullGridOp
     theta[i] = section_angles(form, x[i], n_whole, options.curvature_weight);
 
   const WallClustering layers =
-      options.n_radial > 0
-          ? clustering_by_count(options.outer_distance, options.first_cell_height, options.n_radial,
-                                where + "normal layers: ")
-          : clustering_by_max_ratio(options.outer_distance, options.first_cell_height,
-                                    options.growth_ratio, where + "normal layers: ");
+      wall_normal_layers(options.outer_distance, options.first_cell_height, options.growth_ratio,
+                         options.n_radial, where + "normal layers: ");
   const std::vector<Real> d = layers.coordinates();
 
   auto wall = [&](Index i, Index k_whole) -> std::pair<Vec3, Vec3> {
@@ -193,8 +166,10 @@ GeneratedGrid make_ship_hull_grid(const ShipHullForm& form, const ShipHullGridOp
 
   // The whole hull, both sides, then its waterplane: the waterline points
   // (k = 0 and n_whole) of every station, joined across.
+  PolarGridLayout hull_layout = layout;
+  hull_layout.n_around = n_whole;
   SurfaceMesh body = polar_surface(
-      n_axial, n_whole, false, [&](Index i, Index k) { return wall(i, k).first; }, grid_name);
+      hull_layout, [&](Index i, Index k) { return wall(i, k).first; }, grid_name);
   const Real wetted_area = body.area();
   auto waterline = [&](Index i, Index k) { return 1 + (i - 1) * (n_whole + 1) + k; };
   const Index bow = 0, stern = static_cast<Index>(body.points.size()) - 1;

@@ -222,4 +222,11 @@ WallClustering both_ends_clustering(Real length, Index n_layers, Real first_cell
   return c;
 }
 
+WallClustering wall_normal_layers(Real outer_distance, Real first_cell_height, Real growth_ratio,
+                                  Index n_radial, const std::string& context) {
+  return n_radial > 0
+             ? clustering_by_count(outer_distance, first_cell_height, n_radial, context)
+             : clustering_by_max_ratio(outer_distance, first_cell_height, growth_ratio, context);
+}
+
 }  // namespace oversea

@@ -55,6 +55,11 @@ WallClustering clustering_by_max_ratio(Real length, Real first_cell_height, Real
 WallClustering clustering_by_count(Real length, Real first_cell_height, Index n_layers,
                                    const std::string& context);
 
+/// The wall-normal layers of a body grid: `n_radial` layers by count when it
+/// is positive, otherwise the fewest whose growth stays within `growth_ratio`.
+WallClustering wall_normal_layers(Real outer_distance, Real first_cell_height, Real growth_ratio,
+                                  Index n_radial, const std::string& context);
+
 /// `n_layers` geometric layers with the given ratio h[k+1]/h[k] (> 0; below 1
 /// clusters toward the far end), scaled to sum to `length`.
 WallClustering clustering_by_ratio(Real length, Index n_layers, Real growth_ratio,

@@ -54,6 +54,21 @@ TEST(NacaSection, OutlineAreaConvergesToTheClosedForm) {
   EXPECT_GE(std::log2(errors[1] / errors[2]), 1.8);
 }
 
+TEST(NacaSection, SlopeIsTheDerivativeOfTheThickness) {
+  for (bool closed : {false, true}) {
+    for (Real x : {0.001, 0.05, 0.3, 0.7, 0.99, 1.0}) {
+      const Real h = 1e-7;
+      const Real lo = std::max(x - h, 0.0), hi = std::min(x + h, 1.0);
+      const Real numeric =
+          (naca_half_thickness(hi, 0.2, closed) - naca_half_thickness(lo, 0.2, closed)) / (hi - lo);
+      EXPECT_NEAR(naca_half_thickness_slope(x, 0.2, closed), numeric,
+                  1e-6 * (1 + std::abs(numeric)))
+          << "x = " << x;
+    }
+  }
+  EXPECT_THROW(naca_half_thickness_slope(0.0, 0.2), InputError);
+}
+
 TEST(NacaSection, RejectsBadInput) {
   EXPECT_THROW(naca_half_thickness(1.2, 0.2), InputError);
   EXPECT_THROW(naca_half_thickness(0.5, 0.0), InputError);

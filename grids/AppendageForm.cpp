@@ -1,0 +1,295 @@
+#include "grids/AppendageForm.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <sstream>
+
+#include "core/Error.hpp"
+#include "grids/NacaSection.hpp"
+
+namespace oversea {
+namespace {
+
+using Vec2 = Eigen::Vector2d;
+constexpr int k_side_samples = 2048;
+constexpr int k_edge_samples = 128;
+constexpr int k_flat_samples = 64;
+
+void validate(const AppendageFormOptions& o) {
+  std::ostringstream m;
+  auto positive = [](Real v) { return std::isfinite(v) && v > 0; };
+  if (!positive(o.chord)) {
+    m << "chord (" << o.chord << " m) must be positive";
+  } else if (!(o.thickness_ratio >= 0.04 && o.thickness_ratio <= 0.4)) {
+    m << "thickness_ratio (" << o.thickness_ratio << ") must lie in [0.04, 0.4]";
+  } else if (!positive(o.span)) {
+    m << "span (" << o.span << " m) must be positive";
+  } else if (!(o.taper >= 0.2 && o.taper <= 1.5)) {
+    m << "taper (" << o.taper << ") must lie in [0.2, 1.5]";
+  } else if (!(std::isfinite(o.tip_cap) && o.tip_cap >= 0 && o.tip_cap < o.span)) {
+    m << "tip_cap (" << o.tip_cap << " m) must be 0 (half the tip's thickness) or positive and "
+      << "below the span (" << o.span << " m)";
+  } else if (!(std::isfinite(o.root_depth) && o.root_depth >= 0)) {
+    m << "root_depth (" << o.root_depth << " m) must be 0 or positive";
+  } else if (!(o.trailing_edge_radius >= 1e-4 && o.trailing_edge_radius <= 0.02)) {
+    m << "trailing_edge_radius (" << o.trailing_edge_radius
+      << " of the chord) must lie in [0.0001, 0.02]";
+  } else {
+    return;
+  }
+  throw InputError(m.str());
+}
+
+// d(y_t)/dβ for x = (1 − cos β)/2: finite at the leading edge, where dy_t/dx
+// is not (√x = sin(β/2), dx/dβ = sin β / 2).
+Real thickness_rate(Real beta, Real t) {
+  const Real x = 0.5 * (1 - std::cos(beta));
+  const Real smooth = -0.1260 - 2 * 0.3516 * x + 3 * 0.2843 * x * x - 4 * 0.1036 * x * x * x;
+  return 5 * t * (0.5 * 0.2969 * std::cos(0.5 * beta) + smooth * 0.5 * std::sin(beta));
+}
+
+// Radius of the circle tangent to the closed-edge section at x and centred
+// on the chord line, the foot of the normal there.
+Real tangent_radius(Real x, Real t) {
+  const Real y = naca_half_thickness(x, t, true), slope = naca_half_thickness_slope(x, t, true);
+  return y * std::sqrt(1 + slope * slope);
+}
+
+}  // namespace
+
+AppendageForm::AppendageForm(const AppendageFormOptions& options) : m_o(options) {
+  validate(m_o);
+  const Real t = m_o.thickness_ratio;
+  m_tip_cap = m_o.tip_cap > 0 ? m_o.tip_cap : 0.5 * t * m_o.chord * m_o.taper;
+  if (!(m_tip_cap < m_o.span)) {
+    std::ostringstream m;
+    m << "the tip cap (half the tip's thickness, " << m_tip_cap << " m) must be below the span ("
+      << m_o.span << " m); give a smaller tip_cap";
+    throw InputError(m.str());
+  }
+  m_z_cap = m_o.span - m_tip_cap;
+  if (!(2 * m_tip_cap < 0.5 * m_o.chord * taper(m_z_cap))) {
+    std::ostringstream m;
+    m << "tip_cap (" << m_tip_cap << " m) must be below a quarter of the chord at the cap ("
+      << 0.25 * m_o.chord * taper(m_z_cap) << " m): the cap rounds the planform by its height";
+    throw InputError(m.str());
+  }
+  m_root_cap = 0.5 * t * m_o.chord;
+  m_z_root_end = -m_o.root_depth - m_root_cap;
+
+  // Where the trailing-edge circle of the given radius touches the section:
+  // the tangent radius falls to 0 at the closed edge, so bisect on [0.5, 1].
+  const Real r = m_o.trailing_edge_radius;
+  Real lo = 0.5, hi = 1.0;
+  for (int it = 0; it < 200; ++it) {
+    const Real mid = 0.5 * (lo + hi);
+    (tangent_radius(mid, t) > r ? lo : hi) = mid;
+  }
+  const Real x_t = 0.5 * (lo + hi);
+  const Real x_centre =
+      x_t + naca_half_thickness(x_t, t, true) * naca_half_thickness_slope(x_t, t, true);
+  const Real psi_t = std::atan2(1.0, -naca_half_thickness_slope(x_t, t, true));
+  const Real beta_t = std::acos(1 - 2 * x_t);
+
+  auto side = [&](Real beta, Real sign) {
+    const Real x = 0.5 * (1 - std::cos(beta));
+    const Real dx = 0.5 * std::sin(beta), dy = thickness_rate(beta, t);
+    m_points.emplace_back(x, sign * naca_half_thickness(x, t, true));
+    m_normals.push_back(Vec2(-dy, sign * dx).normalized());
+  };
+  for (int q = 0; q < k_side_samples; ++q)  // −y side, leading edge first
+    side(beta_t * q / k_side_samples, -1.0);
+  for (int q = 0; q <= k_edge_samples; ++q) {  // round the trailing edge
+    const Real psi = -psi_t + 2 * psi_t * q / k_edge_samples;
+    m_points.emplace_back(x_centre + r * std::cos(psi), r * std::sin(psi));
+    m_normals.emplace_back(std::cos(psi), std::sin(psi));
+  }
+  for (int q = k_side_samples - 1; q >= 1; --q)  // +y side back to the leading edge
+    side(beta_t * q / k_side_samples, 1.0);
+
+  Real y_max = 0;
+  for (std::size_t q = 0; q < m_points.size(); ++q) {
+    const Vec2& a = m_points[q];
+    const Vec2& b = m_points[(q + 1) % m_points.size()];
+    m_area += 0.5 * (a.x() * b.y() - b.x() * a.y());
+    if (q < static_cast<std::size_t>(k_side_samples) && -a.y() > y_max) {
+      y_max = -a.y();
+      m_thickest = static_cast<Index>(q);
+    }
+  }
+  m_width = 2 * y_max;
+}
+
+Real AppendageForm::taper(Real z) const {
+  return 1 + (m_o.taper - 1) * std::clamp(z / m_o.span, 0.0, 1.0);
+}
+
+Real AppendageForm::taper_slope(Real z) const {
+  return z > 0 && z < m_o.span ? (m_o.taper - 1) / m_o.span : 0.0;
+}
+
+Real AppendageForm::cap_blend(Real z) const {
+  if (z <= m_z_root_end || z >= m_o.span)
+    return 0.0;
+  Real s = 0;
+  if (z > m_z_cap)
+    s = (z - m_z_cap) / m_tip_cap;
+  else if (z < -m_o.root_depth)
+    s = (-m_o.root_depth - z) / m_root_cap;
+  return std::sqrt(std::max(0.0, 1 - s * s));
+}
+
+Real AppendageForm::cap_blend_slope(Real z) const {
+  if (z <= m_z_root_end || z >= m_o.span)
+    return 0.0;
+  if (z > m_z_cap) {
+    const Real s = (z - m_z_cap) / m_tip_cap;
+    return -s / (m_tip_cap * std::sqrt(1 - s * s));
+  }
+  if (z < -m_o.root_depth) {
+    const Real s = (-m_o.root_depth - z) / m_root_cap;
+    return s / (m_root_cap * std::sqrt(1 - s * s));
+  }
+  return 0.0;
+}
+
+Real AppendageForm::half_flat(Real z) const {
+  // The chord at the cap's start less the cap's height at each edge.
+  const bool tip = z > 0.5 * (m_z_cap - m_o.root_depth);
+  const Real chord = m_o.chord * (tip ? taper(m_z_cap) : 1.0);
+  const Real height = tip ? m_tip_cap : m_root_cap;
+  return 0.5 * (1 - 2 * height / chord);
+}
+
+Real AppendageForm::section_length(Real z) const {
+  const Real sigma = cap_blend(z);
+  return m_o.chord * taper(z) * (sigma + (1 - sigma) * 2 * half_flat(z));
+}
+
+Real AppendageForm::section_thickness(Real z) const {
+  return m_o.chord * taper(z) * cap_blend(z) * m_width;
+}
+
+std::vector<Real> AppendageForm::ring_samples() const {
+  const Index n = samples(), low = m_thickest, high = n - m_thickest;
+  std::vector<Real> r;
+  auto outline = [&](Index from, Index to, Real shift) {
+    for (Index q = from; q <= to; ++q)
+      r.push_back(static_cast<Real>(q) + shift);
+  };
+  auto flat = [&](Real start) {
+    for (int f = 1; f < k_flat_samples; ++f)
+      r.push_back(start + static_cast<Real>(f) / k_flat_samples);
+  };
+  outline(0, low, 0.0);
+  flat(static_cast<Real>(low));
+  outline(low, high, 1.0);
+  flat(static_cast<Real>(high) + 1);
+  outline(high, n, 2.0);  // ends at ring_length(), the leading edge again
+  return r;
+}
+
+AppendageForm::RingPoint AppendageForm::ring_point(Real r) const {
+  const Real n = static_cast<Real>(samples());
+  const Real low = static_cast<Real>(m_thickest), high = n - low;
+  r -= ring_length() * std::floor(r / ring_length());
+  if (r <= low)
+    return {r, -1.0, false};
+  if (r < low + 1)
+    return {low, -1.0 + 2 * (r - low), true};
+  if (r <= high + 1)
+    return {r - 1, 1.0, false};
+  if (r < high + 2)
+    return {high, 1.0 - 2 * (r - high - 1), true};
+  return {r - 2, -1.0, false};
+}
+
+Eigen::Vector2d AppendageForm::outline_point(Real q) const {
+  const Index n = samples();
+  const Real wrapped = q - n * std::floor(q / n);
+  const Index i = std::min(static_cast<Index>(wrapped), n - 1);
+  const Real w = wrapped - i;
+  return (1 - w) * m_points[i] + w * m_points[(i + 1) % n];
+}
+
+Eigen::Vector2d AppendageForm::outline_normal(Real q) const {
+  const Index n = samples();
+  const Real wrapped = q - n * std::floor(q / n);
+  const Index i = std::min(static_cast<Index>(wrapped), n - 1);
+  const Real w = wrapped - i;
+  return ((1 - w) * m_normals[i] + w * m_normals[(i + 1) % n]).normalized();
+}
+
+Vec3 AppendageForm::point(Real z, Real r) const {
+  const RingPoint rp = ring_point(r);
+  const Real sigma = cap_blend(z);
+  const Vec2 mid(0.5, 0.0);
+  const Vec2 flat(0.5 + rp.l * half_flat(z), 0.0);
+  const Vec2 p =
+      mid + taper(z) * (sigma * (outline_point(rp.q) - mid) + (1 - sigma) * (flat - mid));
+  return {m_o.chord * p.x(), m_o.chord * p.y(), z};
+}
+
+Vec3 AppendageForm::normal(Real z, Real r) const {
+  if (z <= m_z_root_end)
+    return {0, 0, -1};
+  if (z >= m_o.span)
+    return {0, 0, 1};
+  // The section's own normal m, and the surface's z-tangent (∂P/∂z, 1):
+  // N ∝ (m, −m·∂P/∂z). The flat's point l is fixed on a cap, so
+  // ∂P/∂z = c[λ'(σ(p − ½) + (1 − σ)(l − ½)) + λσ'(p − l)].
+  const RingPoint rp = ring_point(r);
+  const Real sigma = cap_blend(z);
+  const Vec2 mid(0.5, 0.0);
+  const Vec2 p = outline_point(rp.q);
+  const Vec2 flat(0.5 + rp.l * half_flat(z), 0.0);
+  const Vec2 m = outline_normal(rp.q);
+  const Vec2 dp = m_o.chord * (taper_slope(z) * (sigma * (p - mid) + (1 - sigma) * (flat - mid)) +
+                               taper(z) * cap_blend_slope(z) * (p - flat));
+  return Vec3(m.x(), m.y(), -m.dot(dp)).normalized();
+}
+
+Real AppendageForm::volume() const {
+  // A(z) = c²λ²[σ²A + σ(1 − σ)ℓW] (the mixed area of the outline and the
+  // flat ℓ is ℓ times the outline's width W). The caps with s = 1 − w²
+  // (σ = w√(2 − w²), smooth in w) by 8-point Gauss–Legendre, the rest in
+  // closed form.
+  static constexpr std::array<Real, 4> node = {0.1834346424956498, 0.5255324099163290,
+                                               0.7966664774136267, 0.9602898564975363};
+  static constexpr std::array<Real, 4> weight = {0.3626837833783620, 0.3137066458778873,
+                                                 0.2223810344533745, 0.1012285362903763};
+  auto area = [&](Real z) {
+    const Real sigma = cap_blend(z), lambda = taper(z);
+    return lambda * lambda *
+           (sigma * sigma * m_area + sigma * (1 - sigma) * 2 * half_flat(z) * m_width);
+  };
+  auto cap = [&](Real start, Real height, Real direction) {
+    Real sum = 0;
+    for (int q = 0; q < 4; ++q) {
+      for (Real side : {-1.0, 1.0}) {
+        const Real w = 0.5 + 0.5 * side * node[q];
+        sum += 0.5 * weight[q] * area(start + direction * height * (1 - w * w)) * 2 * w * height;
+      }
+    }
+    return sum;
+  };
+  const Real taper_at_cap = taper(m_z_cap);
+  const Real integral = cap(-m_o.root_depth, m_root_cap, -1.0) + m_o.root_depth * m_area +
+                        m_z_cap * (1 + taper_at_cap + taper_at_cap * taper_at_cap) / 3 * m_area +
+                        cap(m_z_cap, m_tip_cap, 1.0);
+  return m_o.chord * m_o.chord * integral;
+}
+
+std::string AppendageForm::describe() const {
+  std::ostringstream d;
+  d.precision(4);
+  d << "appendage: NACA 00" << static_cast<int>(std::lround(100 * m_o.thickness_ratio))
+    << " section, chord " << m_o.chord << " m (taper " << m_o.taper << "), span " << m_o.span
+    << " m to the tip (cap " << m_tip_cap << " m), root section " << m_o.root_depth
+    << " m below the root plane then a " << m_root_cap << " m cap, trailing edge rounded to "
+    << m_o.trailing_edge_radius << " c; volume " << volume() << " m^3";
+  return d.str();
+}
+
+}  // namespace oversea

@@ -1,0 +1,123 @@
+#pragma once
+// A sail or fin: a symmetric NACA four-digit section (NacaSection, closed
+// trailing edge rounded by a small circle so the outline is smooth and
+// convex) along its span, closed at both ends by rounded caps. In the
+// appendage's own frame x runs along the chord from the root's leading edge,
+// y across the section, z along the span from the root plane (z = 0, where
+// the appendage meets its hull) to the tip at z = span. Below the root plane
+// the root section continues for `root_depth` (inside the hull, which cuts
+// those cells away) and then closes the same way.
+//
+// Sections taper linearly about mid-chord, λ(z) = 1 + (taper − 1) z / span
+// above the root plane. On a cap of height h the section is the Minkowski
+// combination σK + (1 − σ)L of the outline K and a chord segment L (the
+// chord less h at each edge), σ = √(1 − s²) with s the distance into the cap
+// over h: a convex body (its support function is concave in z) whose
+// thickness vanishes at the end while its chord does not, so the end is a
+// line the grid folds its two sides onto, and the wall-normal layers over a
+// convex body cannot cross. Scaling chord and thickness by different factors
+// instead would not be convex.
+//
+// A ring position r ∈ [0, ring_length()) walks a section counter-clockwise
+// seen from the tip: the outline from the leading edge along the −y side to
+// its thickest point, the −y flat of length (1 − σ)|L| (r of one unit), the
+// outline round the trailing edge to the +y thickest point, the +y flat
+// (one unit), and the outline back to the leading edge.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/Types.hpp"
+
+namespace oversea {
+
+/// The appendage's parameters; the names are the case keys of
+/// `generator: {type: naca-appendage, section: {...}}`. Lengths in metres.
+struct AppendageFormOptions {
+  /// Chord at the root plane [m]; the STR-like sail's is 1.5 D = 12 m.
+  Real chord = 12.0;
+  /// Thickness over chord of the NACA 00tt section [-]; 0.20 for the sail.
+  Real thickness_ratio = 0.20;
+  /// Root plane to the tip [m]; the sail's is 6/7 D = 6.857 m.
+  Real span = 6.857;
+  /// Tip chord over root chord (linear between) [-].
+  Real taper = 1.0;
+  /// Height of the tip cap [m]; 0 takes half the tip section's thickness.
+  Real tip_cap = 0.0;
+  /// Length of full root section below the root plane, inside the hull [m].
+  Real root_depth = 1.0;
+  /// Radius of the rounded trailing edge over chord [-]; the rounding
+  /// shortens the chord by about 3.25 radii for NACA 0020.
+  Real trailing_edge_radius = 0.002;
+};
+
+/// The appendage surface: a unit-chord outline sampled densely, swept along
+/// the span.
+class AppendageForm {
+ public:
+  /// Validates the options and samples the outline. Throws InputError naming
+  /// the option (e.g. a tip cap taller than the span).
+  explicit AppendageForm(const AppendageFormOptions& options);
+
+  /// z of the root and tip ends, where the thickness vanishes [m].
+  Real z_root_end() const { return m_z_root_end; }
+  Real z_tip_end() const { return m_o.span; }
+  /// z where the tip cap starts [m].
+  Real z_cap_start() const { return m_z_cap; }
+  /// Chord [m] and thickness ratio at the root plane.
+  Real chord() const { return m_o.chord; }
+  Real thickness_ratio() const { return m_o.thickness_ratio; }
+  /// The cap blend σ(z) (1 off the caps, 0 at the ends) and the taper λ(z).
+  Real cap_blend(Real z) const;
+  Real taper(Real z) const;
+  /// The section's extent along the chord and across it at z [m].
+  Real section_length(Real z) const;
+  Real section_thickness(Real z) const;
+
+  /// Number of outline samples; the ring length is samples() + 2.
+  Index samples() const { return static_cast<Index>(m_points.size()); }
+  Real ring_length() const { return static_cast<Real>(samples() + 2); }
+  /// Ring positions at which a section's measure (length, turning) should be
+  /// sampled: the outline's samples and points along the flats.
+  std::vector<Real> ring_samples() const;
+  /// Unit-chord outline point and outward unit normal at outline position q
+  /// ∈ [0, samples()) (linear between samples).
+  Eigen::Vector2d outline_point(Real q) const;
+  Eigen::Vector2d outline_normal(Real q) const;
+
+  /// Surface point and outward unit normal at span position z and ring
+  /// position r; the normal is exactly −z and +z at the root and tip ends.
+  Vec3 point(Real z, Real r) const;
+  Vec3 normal(Real z, Real r) const;
+
+  /// Area of the unit-chord outline [-] (the sampled polygon's).
+  Real section_area() const { return m_area; }
+  /// Volume of the whole body, root end to tip [m³].
+  Real volume() const;
+  /// One-line description for the grid's notes.
+  std::string describe() const;
+
+ private:
+  // Where a ring position lies: the outline position, and the flat's
+  // chordwise point l (unit chord) it is combined with.
+  struct RingPoint {
+    Real q;  // outline position
+    Real l;  // chordwise point of the segment L
+    bool on_flat;
+  };
+  RingPoint ring_point(Real r) const;
+  // The cap blend's slope dσ/dz and the taper's dλ/dz [1/m].
+  Real cap_blend_slope(Real z) const;
+  Real taper_slope(Real z) const;
+  // Half the segment L's length over chord on the cap that z lies on.
+  Real half_flat(Real z) const;
+
+  AppendageFormOptions m_o;
+  Real m_z_cap = 0, m_tip_cap = 0, m_root_cap = 0, m_z_root_end = 0;
+  std::vector<Eigen::Vector2d> m_points, m_normals;
+  Index m_thickest = 0;  // outline sample of the −y side's thickest point
+  Real m_area = 0, m_width = 0;
+};
+
+}  // namespace oversea

@@ -1,0 +1,115 @@
+// The sail and fin grid (grids/AppendageGrid.hpp): counts with the folded
+// ends, valid cells, the closed body, its volume converging at second order
+// to the form's, the first layer where asked, and the case section.
+#include "grids/AppendageGrid.hpp"
+
+#include <gtest/gtest.h>
+
+#include "GridChecks.hpp"
+#include "core/CaseFile.hpp"
+#include "grids/GridGenerators.hpp"
+
+namespace oversea {
+namespace {
+
+AppendageFormOptions fin() {
+  AppendageFormOptions o;  // a tapered tail fin
+  o.chord = 4.0;
+  o.thickness_ratio = 0.15;
+  o.span = 3.0;
+  o.taper = 0.7;
+  o.root_depth = 0.5;
+  return o;
+}
+
+AppendageGridOptions small_grid() {
+  AppendageGridOptions o;
+  o.n_span = 16;
+  o.n_around = 24;
+  o.n_radial = 4;
+  o.first_cell_height = 0.01;
+  o.outer_distance = 0.8;
+  return o;
+}
+
+TEST(AppendageGrid, CountsFoldsAndValidCells) {
+  const AppendageForm form(fin());
+  const AppendageGridOptions o = small_grid();
+  const GeneratedGrid g = make_appendage_grid(form, o, "fin");
+  const MeshTopology& t = g.topology;
+  const Index n = o.n_span, k = o.n_around, m = o.n_radial;
+  EXPECT_EQ(t.n_cells(), n * k * m);
+  for (CellShape s : t.cell_shapes)
+    EXPECT_EQ(s, CellShape::hexahedron);
+  // Each folded end has k/2 + 1 points per layer: the sides share them.
+  EXPECT_EQ(t.n_points(), ((n - 1) * k + 2 * (k / 2 + 1)) * (m + 1));
+  EXPECT_EQ(test::patch_size(t, "wall"), n * k);
+  EXPECT_EQ(test::patch_size(t, "outer"), n * k);
+  ASSERT_EQ(t.patches.size(), 2u);  // nothing left open at the folds
+  test::expect_valid_cells(t);
+  ASSERT_TRUE(g.body_surface.has_value());
+  test::expect_closed_outward(*g.body_surface);
+  // The tip's points lie on the tip plane, on the chord line.
+  const Index per_layer = (n - 1) * k + 2 * (k / 2 + 1);
+  for (Index p = per_layer - (k / 2 + 1); p < per_layer; ++p) {
+    EXPECT_NEAR(t.points[p].z(), 3.0, 1e-12);
+    EXPECT_NEAR(t.points[p].y(), 0.0, 1e-12);
+    // The first layer sits first_cell_height above, along the tip's normal.
+    EXPECT_NEAR((t.points[per_layer + p] - t.points[p]).norm(), 0.01, 1e-12);
+  }
+}
+
+TEST(AppendageGrid, BodyVolumeConvergesAtSecondOrder) {
+  const AppendageForm form(fin());
+  Real volume[3];
+  for (int level = 0; level < 3; ++level) {
+    AppendageGridOptions o = small_grid();
+    o.n_span = 24 << level;
+    o.n_around = 32 << level;
+    o.n_radial = 1;
+    o.first_cell_height = o.outer_distance = 0.02;  // only the wall matters here
+    volume[level] = make_appendage_grid(form, o, "fin").body_surface->enclosed_volume();
+  }
+  const Real v = test::expect_second_order(volume, "enclosed volume");
+  EXPECT_NEAR(v / form.volume(), 1.0, 1e-4);
+}
+
+TEST(AppendageGrid, CaseSectionBuildsTheGrid) {
+  const CaseDocument file = CaseDocument::parse(R"(generator:
+  type: naca-appendage
+  section: {chord: 12.0, thickness_ratio: 0.20, span: 6.857, root_depth: 1.0}
+  n_span: 12
+  n_around: 16
+  outer_distance: 2.0
+  first_cell_height: 0.05
+  n_radial: 3
+)",
+                                                "sail.yaml", {});
+  const GeneratedGrid g = generate_grid(file.root().section("generator"), "sail");
+  EXPECT_EQ(g.topology.n_cells(), 12 * 16 * 3);
+  const CaseDocument odd = CaseDocument::parse(R"(generator:
+  type: naca-appendage
+  section: {chord: 12.0, thickness_ratio: 0.20, span: 6.857}
+  n_span: 12
+  n_around: 17
+  outer_distance: 2.0
+  first_cell_height: 0.05
+)",
+                                               "sail.yaml", {});
+  test::expect_input_error([&] { generate_grid(odd.root().section("generator"), "sail"); },
+                           {"grid 'sail'", "n_around (17)", "even"});
+  const CaseDocument tall = CaseDocument::parse(R"(generator:
+  type: naca-appendage
+  section: {chord: 12.0, thickness_ratio: 0.20, span: 6.857, tip_cap: 3.5}
+  n_span: 12
+  n_around: 16
+  outer_distance: 2.0
+  first_cell_height: 0.05
+)",
+                                                "sail.yaml", {});
+  test::expect_input_error([&] { generate_grid(tall.root().section("generator"), "sail"); },
+                           {"sail.yaml:3", "tip_cap"});
+}
+
+}  // namespace
+}  // namespace oversea
