@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/Error.hpp"
+#include "grids/GeneratedGrid.hpp"
 #include "mesh/MeshGeometry.hpp"
 #include "mesh/SurfaceMesh.hpp"
 
@@ -41,10 +42,19 @@ inline Real expect_second_order(const Real (&q)[3], const char* what) {
   return q[2] + (q[2] - q[1]) / 3;
 }
 
+/// Whether one of the grid's notes contains `text`.
+inline bool has_note(const GeneratedGrid& grid, const std::string& text) {
+  for (const std::string& note : grid.notes) {
+    if (note.find(text) != std::string::npos)
+      return true;
+  }
+  return false;
+}
+
 /// Adds a failure unless `make()` throws InputError whose message contains every
-/// one of `needles`.
-template <class F>
-void expect_input_error(F&& make, std::initializer_list<const char*> needles) {
+/// one of `needles` (a braced list, or any range of C strings).
+template <class F, class Needles = std::initializer_list<const char*>>
+void expect_input_error(F&& make, const Needles& needles) {
   try {
     make();
     ADD_FAILURE() << "no InputError thrown (expected one mentioning '" << *needles.begin() << "')";
