@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
 #include <numbers>
 #include <set>
 
 #include "core/ClosestMatch.hpp"
 #include "core/Error.hpp"
 #include "grids/GridGenerators.hpp"
+#include "grids/GridImport.hpp"
 
 namespace oversea {
 namespace {
@@ -72,14 +74,25 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
       throw InputError(g.where("name") + ": " + g.path() + ".name: grid name '" + grid.name +
                        "' is used twice");
     }
-    if (g.has("import")) {
-      throw InputError(g.where("import") + ": " + g.path() +
-                       ".import: importing grids (Plot3D, Gmsh) is not available in this version; "
-                       "use a generator");
+    // A grid is generated or imported from a file, never both.
+    const bool generated = g.has("generator"), imported = g.has("import");
+    if (generated == imported) {
+      throw InputError(g.where(imported ? "import" : "") + ": " + g.path() +
+                       (imported ? ": give either 'generator' or 'import', not both"
+                                 : ": expected 'generator' (a grid generator) or 'import' (a "
+                                   "Plot3D or Gmsh grid file)"));
     }
-    const CaseSection gen = g.section("generator");
-    GeneratedGrid made = generate_grid(gen, grid.name);
-    grid.generator = gen.required<std::string>("type");
+    GeneratedGrid made;
+    if (generated) {
+      const CaseSection gen = g.section("generator");
+      made = generate_grid(gen, grid.name);
+      grid.generator = gen.required<std::string>("type");
+    } else {
+      // Grid files are found next to the case file, as its includes are.
+      const CaseSection import = g.section("import");
+      made = import_grid(import, grid.name, std::filesystem::path(g.file()).parent_path());
+      grid.generator = import.required<std::string>("format") + " import";
+    }
     grid.topology = std::move(made.topology);
     grid.body_surface = std::move(made.body_surface);
     grid.notes = std::move(made.notes);

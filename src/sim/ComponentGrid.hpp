@@ -35,7 +35,7 @@ struct PatchSpec {
 /// One grid of a case.
 struct ComponentGrid {
   std::string name;
-  std::string generator;     ///< generator type that made it
+  std::string generator;     ///< generator type that made it, or "plot3d import" / "gmsh import"
   MeshTopology topology;     ///< whole grid (every rank holds all of it)
   MeshGeometry geometry;     ///< in the grid's reference frame
   RigidTransform transform;  ///< reference frame → inertial frame
@@ -49,9 +49,10 @@ struct ComponentGrid {
   std::optional<GridMotion> motion;
 };
 
-/// Reads the case's `grids:` list, generates each grid and computes its
+/// Reads the case's `grids:` list, generates or imports each grid and computes its
 /// geometry. Throws InputError naming the file, line and key for a bad entry
-/// (duplicate or malformed name, generator errors, unknown patch or type).
+/// (duplicate or malformed name, generator or grid-file errors, unknown patch
+/// or type).
 std::vector<ComponentGrid> read_component_grids(const CaseSection& root);
 
 }  // namespace oversea
