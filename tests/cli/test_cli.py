@@ -188,6 +188,43 @@ class CliTest(unittest.TestCase):
         lo, hi = reader.GetOutput().GetBounds()[0:2]
         self.assertAlmostEqual((lo + hi) / 2, 10.0, places=9)
 
+    # --- imported grids (issue 7) ------------------------------------------
+    def test_mesh_imports_the_plot3d_case_with_its_patches(self):
+        out = self.tmp / "out"
+        r = run("mesh", SOURCE / "cases" / "meshing" / "imported-plot3d.yaml", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        grid = self.summary(out)["grids"][0]
+        self.assertEqual(grid["generator"], "plot3d import")
+        self.assertEqual(grid["cells"], 6 * 5 * 4 + 10 * 5 * 4)
+        faces = {p["name"]: (p["faces"], p["type"]) for p in grid["patches"]}
+        self.assertEqual(faces, {"inlet": (20, "inlet"), "outlet": (20, "outlet"),
+                                 "floor": (80, "wall"), "sides": (208, "slip")})
+        self.assertIn("left-handed, cells reordered to positive volume: block 2",
+                      (out / "log.txt").read_text())
+
+    def test_malformed_grid_file_names_case_key_and_file_line(self):
+        (self.tmp / "grid.p3d").write_text("1\n2 2\n")
+        case = self.write_case(textwrap.dedent("""\
+            grids:
+              - name: duct
+                import:
+                  format: plot3d
+                  file: grid.p3d
+            """))
+        r = run("check", case)
+        self.assertEqual(r.returncode, 2)
+        self.assertIn(f"{case}:5:7: grids[0].import.file: ", r.stderr)
+        self.assertIn(f"{self.tmp / 'grid.p3d'}:2: expected 3 block dimensions (ni nj nk)", r.stderr)
+
+    def test_grid_needs_one_of_generator_and_import(self):
+        both = SPHERE_CASE.replace("    patches:", "    import: {format: gmsh, file: x.msh}\n    patches:")
+        r = run("check", self.write_case(both))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("give either 'generator' or 'import', not both", r.stderr)
+        r = run("check", self.write_case("grids:\n  - name: g\n"))
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("expected 'generator' (a grid generator) or 'import'", r.stderr)
+
     def test_run_says_no_solver_yet(self):
         out = self.tmp / "out"
         r = run("run", self.write_case(SPHERE_CASE), "--out", out)
