@@ -7,6 +7,7 @@
 #include "grids/BodyOfRevolution.hpp"
 #include "grids/CartesianBox.hpp"
 #include "grids/CircleOGrid.hpp"
+#include "grids/RefinedBox.hpp"
 #include "grids/ShipHullGrid.hpp"
 #include "grids/SphereOGrid.hpp"
 #include "grids/SubmarineMeridian.hpp"
@@ -219,6 +220,25 @@ GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) 
   return grid;
 }
 
+GeneratedGrid refined_box(const CaseSection& s, const std::string& name) {
+  RefinedBoxOptions o;
+  o.min = s.required<Vec3>("min");
+  o.max = s.required<Vec3>("max");
+  const std::vector<int> cells = s.required<std::vector<int>>("cells", Range::at_least(1));
+  if (cells.size() != 3) {
+    throw InputError(s.where("cells") + ": " + s.path() +
+                     ".cells: expected 3 cell counts [nx, ny, nz], got " +
+                     std::to_string(cells.size()));
+  }
+  o.nx = cells[0], o.ny = cells[1], o.nz = cells[2];
+  for (const CaseSection& box : s.sections("boxes")) {
+    o.boxes.push_back({box.required<Vec3>("min"), box.required<Vec3>("max")});
+    box.finish();
+  }
+  s.finish();
+  return build_at(s, [&] { return make_refined_box(o, name); });
+}
+
 ShipHullForm read_ship_hull_form(const CaseSection& s) {
   ShipHullFormOptions o;
   o.length = s.optional<double>("length", o.length, Range::positive());
@@ -296,6 +316,8 @@ std::vector<GridGeneratorEntry> grid_generators() {
   return {
       {"cartesian-box", "box of hexahedra with per-direction stretching; 2-D when two_d",
        cartesian_box},
+      {"refined-box", "box of hexahedra with nested 2:1 refinement boxes, joined face to face",
+       refined_box},
       {"circle-o-grid", "O-grid about a circle (2-D) or a cylinder (extruded)", circle_o_grid},
       {"sphere-o-grid", "cubed-sphere O-grid about a sphere (no pole)", sphere_o_grid},
       {"body-of-revolution", "O-grid about a body of revolution r(x) about the x axis",

@@ -58,6 +58,16 @@ class OversetTest(unittest.TestCase):
         iblank = cell_array(out / "vtk/overset_20.vtu", "iblank")
         self.assertIn(-1.0, iblank.tolist())
 
+    def test_uniform_stream_through_refinement_levels_on_1_and_2_ranks(self):
+        # 2:1 faces between levels, polyhedra beside them, a symmetry plane.
+        for ranks in (1, 2):
+            out = self.tmp / f"refined{ranks}"
+            r = run("run", SOURCE / "cases/verification/uniform-flow-refined.yaml", "--out", out,
+                    mpi_ranks=ranks if ranks > 1 else None)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            flow = json.loads((out / "summary.json").read_text())["flow"]
+            self.assertLess(flow["max_velocity_deviation"], 1e-12)
+
     def test_orphans_above_the_limit_stop_with_the_grid_and_count(self):
         # The O-grid pushed past the background's edge: its outer cells there
         # have no donor.
