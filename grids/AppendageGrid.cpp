@@ -123,21 +123,31 @@ GeneratedGrid make_appendage_grid(const AppendageForm& form, const AppendageGrid
     return {form.point(z[i], ring[i][k]), form.normal(z[i], ring[i][k])};
   };
 
-  PolarGridLayout layout;
-  layout.n_axial = n_span;
-  layout.n_around = n_around;
-  layout.n_radial = layers.n_layers();
-  layout.closed_ring = true;
-  layout.first_end = layout.last_end = PolarEnd::fold;
+  PolarGridLayout whole;
+  whole.n_axial = n_span;
+  whole.n_around = n_around;
+  whole.n_radial = layers.n_layers();
+  whole.closed_ring = true;
+  whole.first_end = whole.last_end = PolarEnd::fold;
+  // One side: the ring's −y half (k = 0 … n/2, leading to trailing edge) or
+  // its +y half, ending on the chord plane at both edges and both folds.
+  PolarGridLayout layout = whole;
+  Index k_first = 0;
+  if (options.sides != HullSides::both) {
+    layout.closed_ring = false;
+    layout.n_around = n_around / 2;
+    layout.first_side_patch = layout.last_side_patch = "symmetry";
+    k_first = options.sides == HullSides::y_negative ? 0 : n_around / 2;
+  }
   grid.topology = build_polar_grid(
       layout,
       [&](Index i, Index j, Index k) {
-        const auto [p, n] = wall(i, k);
+        const auto [p, n] = wall(i, (k_first + k) % n_around);
         return Vec3(p + d[j] * n);
       },
       grid_name, where);
   grid.body_surface = polar_surface(
-      layout, [&](Index i, Index k) { return wall(i, k).first; }, grid_name);
+      whole, [&](Index i, Index k) { return wall(i, k).first; }, grid_name);
 
   std::ostringstream stations_note, layer_note, body_note;
   grid.notes.push_back(form.describe());

@@ -13,6 +13,7 @@
 #include "core/Types.hpp"
 #include "grids/AppendageForm.hpp"
 #include "grids/GeneratedGrid.hpp"
+#include "grids/ShipHullGrid.hpp"
 
 namespace oversea {
 
@@ -34,9 +35,14 @@ struct AppendageGridOptions {
   /// than by length, in [0, 1) [-]; ring points sit at cosine-spaced chord
   /// fractions.
   Real curvature_weight = 0.5;
+  /// The part of the section covered: both sides, or the half on one side of
+  /// the chord plane y = 0 (a symmetry plane through the body), whose cut
+  /// faces form the patch "symmetry".
+  HullSides sides = HullSides::both;
 };
 
-/// Builds the grid (patches wall and outer) and the closed body surface.
+/// Builds the grid (patches wall and outer, and symmetry for one side) and
+/// the closed body surface (always the whole appendage).
 /// Throws InputError naming the option, or the cell where layers would cross.
 GeneratedGrid make_appendage_grid(const AppendageForm& form, const AppendageGridOptions& options,
                                   const std::string& grid_name);

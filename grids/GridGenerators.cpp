@@ -239,6 +239,16 @@ GeneratedGrid refined_box(const CaseSection& s, const std::string& name) {
   return build_at(s, [&] { return make_refined_box(o, name); });
 }
 
+// `sides: both | y-positive | y-negative` (default both).
+HullSides read_sides(const CaseSection& s) {
+  if (!s.has("sides"))
+    return HullSides::both;
+  const std::string sides = s.choice("sides", {"both", "y-positive", "y-negative"});
+  return sides == "both"         ? HullSides::both
+         : sides == "y-positive" ? HullSides::y_positive
+                                 : HullSides::y_negative;
+}
+
 ShipHullForm read_ship_hull_form(const CaseSection& s) {
   ShipHullFormOptions o;
   o.length = s.optional<double>("length", o.length, Range::positive());
@@ -274,12 +284,7 @@ GeneratedGrid ship_hull(const CaseSection& s, const std::string& name) {
   read_wall_layers(s, o);
   o.curvature_weight =
       s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
-  if (s.has("sides")) {
-    const std::string sides = s.choice("sides", {"both", "y-positive", "y-negative"});
-    o.sides = sides == "both"         ? HullSides::both
-              : sides == "y-positive" ? HullSides::y_positive
-                                      : HullSides::y_negative;
-  }
+  o.sides = read_sides(s);
   s.finish();
   return make_ship_hull_grid(form, o, name);
 }
@@ -306,6 +311,7 @@ GeneratedGrid naca_appendage(const CaseSection& s, const std::string& name) {
   read_wall_layers(s, o);
   o.curvature_weight =
       s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
+  o.sides = read_sides(s);
   s.finish();
   return make_appendage_grid(form, o, name);
 }

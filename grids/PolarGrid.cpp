@@ -63,11 +63,18 @@ class Numbering {
   }
 
  private:
-  Index end_points(PolarEnd end) const { return end == PolarEnd::pole ? 1 : m_l.n_around / 2 + 1; }
-  // A fold identifies k with n_around − k.
+  // A fold identifies k with n_around − k on a closed ring; an open ring is
+  // the half on one side of the fold, whose end is a ring in the fold's plane.
+  Index end_points(PolarEnd end) const {
+    if (end == PolarEnd::pole)
+      return 1;
+    return m_l.closed_ring ? m_l.n_around / 2 + 1 : m_l.n_around + 1;
+  }
   Index end_index(PolarEnd end, Index k) const {
     if (end == PolarEnd::pole)
       return 0;
+    if (!m_l.closed_ring)
+      return k;
     const Index wrapped = k % m_l.n_around;
     return std::min(wrapped, m_l.n_around - wrapped);
   }
@@ -84,8 +91,8 @@ bool is_pole(const PolarGridLayout& l, Index i) {
 void check_layout(const PolarGridLayout& l) {
   const bool folds = l.first_end == PolarEnd::fold || l.last_end == PolarEnd::fold;
   if (l.n_axial < 2 || l.n_around < (l.closed_ring ? 3 : 1) ||
-      (folds && (!l.closed_ring || l.n_around % 2 != 0)))
-    throw std::logic_error("polar grid: too few cells, or a fold on an open or odd ring");
+      (folds && l.closed_ring && l.n_around % 2 != 0))
+    throw std::logic_error("polar grid: too few cells, or a fold on an odd ring");
 }
 
 }  // namespace
@@ -181,6 +188,19 @@ MeshTopology build_polar_grid(const PolarGridLayout& l, const PolarPoint& point,
           const std::array<Index, 4> f = {node(i, j, k), node(i + 1, j, k), node(i + 1, j + 1, k),
                                           node(i, j + 1, k)};
           builder.add_boundary_face(f, patch);
+        }
+      }
+    }
+    // The half of a fold ends on the fold's plane too.
+    for (const Index i : {Index{0}, l.n_axial}) {
+      const PolarEnd end = i == 0 ? l.first_end : l.last_end;
+      if (end != PolarEnd::fold)
+        continue;
+      for (Index j = 0; j < l.n_radial; ++j) {
+        for (Index k = 0; k < l.n_around; ++k) {
+          const std::array<Index, 4> f = {node(i, j, k), node(i, j + 1, k), node(i, j + 1, k + 1),
+                                          node(i, j, k + 1)};
+          builder.add_boundary_face(f, l.first_side_patch);
         }
       }
     }

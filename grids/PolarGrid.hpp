@@ -36,13 +36,15 @@ struct PolarGridLayout {
   bool closed_ring = true;
   /// Patches of the open sector's faces at k = 0 and at k = n_around.
   std::string first_side_patch, last_side_patch;
-  /// The ends at i = 0 and i = n_axial; a fold needs a closed ring with an
-  /// even n_around.
+  /// The ends at i = 0 and i = n_axial. A fold on a closed ring needs an even
+  /// n_around; on an open ring (the half on one side of the fold's plane) the
+  /// end is an ordinary ring whose faces join first_side_patch.
   PolarEnd first_end = PolarEnd::pole, last_end = PolarEnd::pole;
 };
 
 /// Point (i, j, k) of the grid; at a pole it is called with k = 0, at a fold
-/// with k = 0 … n_around / 2 (k and n_around − k are one point).
+/// of a closed ring with k = 0 … n_around / 2 (k and n_around − k are one
+/// point).
 using PolarPoint = std::function<Vec3(Index i, Index j, Index k)>;
 
 /// Builds the grid with patches "wall" (j = 0), "outer" (j = n_radial) and,

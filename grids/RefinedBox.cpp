@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/Error.hpp"
 #include "mesh/MeshBuilder.hpp"
@@ -100,10 +101,32 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
   MeshBuilder builder;
   for (const char* patch : k_side_patch)
     builder.declare_patch(patch);
+  auto key_of = [](std::int64_t i, std::int64_t j, std::int64_t k) {
+    return (static_cast<std::uint64_t>(i) << 42) | (static_cast<std::uint64_t>(j) << 21) |
+           static_cast<std::uint64_t>(k);
+  };
+  // Every corner of every cell: the hanging nodes where a finer level meets a
+  // coarser one are among them, and a coarser cell's faces must pass through
+  // those on their edges so that its faces close up point to point (VTK and
+  // ParaView want watertight polyhedra).
+  std::unordered_set<std::uint64_t> corners;
+  for (int l = 0; l <= finest; ++l) {
+    const std::int64_t size = scale >> l;
+    for (std::int64_t k = levels.lo[l][2]; k < levels.hi[l][2]; ++k) {
+      for (std::int64_t j = levels.lo[l][1]; j < levels.hi[l][1]; ++j) {
+        for (std::int64_t i = levels.lo[l][0]; i < levels.hi[l][0]; ++i) {
+          if (levels.refined(l, {i, j, k}))
+            continue;
+          for (int q = 0; q < 8; ++q)
+            corners.insert(
+                key_of((i + (q & 1)) * size, (j + ((q >> 1) & 1)) * size, (k + (q >> 2)) * size));
+        }
+      }
+    }
+  }
   std::unordered_map<std::uint64_t, Index> point_index;
   auto lattice_point = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(i) << 42) |
-                              (static_cast<std::uint64_t>(j) << 21) | static_cast<std::uint64_t>(k);
+    const std::uint64_t key = key_of(i, j, k);
     const auto found = point_index.find(key);
     if (found != point_index.end())
       return found->second;
@@ -114,16 +137,27 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
     point_index.emplace(key, p);
     return p;
   };
-  // The square of side `size` (lattice units) at `corner` normal to axis d.
+  // The square of side `size` (lattice units) at `corner` normal to axis d,
+  // through the hanging nodes at its edges' midpoints.
   auto square = [&](Cell corner, int d, std::int64_t size) {
     const int a = (d + 1) % 3, b = (d + 2) % 3;
+    std::array<Cell, 4> c{};
+    const std::array<std::pair<int, int>, 4> steps = {std::pair{0, 0}, std::pair{1, 0},
+                                                      std::pair{1, 1}, std::pair{0, 1}};
+    for (int q = 0; q < 4; ++q) {
+      c[q] = corner;
+      c[q][a] += steps[q].first * size;
+      c[q][b] += steps[q].second * size;
+    }
     std::vector<Index> loop;
-    for (const auto& [da, db] :
-         {std::pair{0, 0}, std::pair{1, 0}, std::pair{1, 1}, std::pair{0, 1}}) {
-      Cell p = corner;
-      p[a] += da * size;
-      p[b] += db * size;
-      loop.push_back(lattice_point(p[0], p[1], p[2]));
+    for (int q = 0; q < 4; ++q) {
+      loop.push_back(lattice_point(c[q][0], c[q][1], c[q][2]));
+      if (size % 2 == 0) {
+        const Cell& e = c[(q + 1) % 4];
+        const Cell mid = {(c[q][0] + e[0]) / 2, (c[q][1] + e[1]) / 2, (c[q][2] + e[2]) / 2};
+        if (corners.count(key_of(mid[0], mid[1], mid[2])))
+          loop.push_back(lattice_point(mid[0], mid[1], mid[2]));
+      }
     }
     return loop;
   };
@@ -161,6 +195,7 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
                 }
               } else {
                 faces.push_back(square(face_corner, d, size));
+                split = split || faces.back().size() > 4;
                 if (outside)
                   builder.add_boundary_face(faces.back(), k_side_patch[2 * d + side]);
               }

@@ -57,7 +57,7 @@ std::vector<std::string> body_labels(const std::vector<ComponentGrid>& grids,
                                      const std::vector<FreeBodySpec>& bodies) {
   std::vector<std::string> labels;
   for (const ComponentGrid& g : grids) {
-    std::string label = g.name;
+    std::string label = g.body ? *g.body : g.name;
     for (const FreeBodySpec& b : bodies) {
       if (std::find(b.grids.begin(), b.grids.end(), g.name) != b.grids.end())
         label = b.name;

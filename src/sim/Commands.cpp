@@ -1,8 +1,10 @@
 #include "sim/Commands.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <sstream>
 
 #include "core/AtomicFile.hpp"
@@ -42,6 +44,41 @@ const char* mode_name(Mode m) {
       return "demo";
   }
   return "?";
+}
+
+// The clearance between every two bodies as placed (an FCL distance query
+// between their triangulations; a body of several grids, a hull and its
+// sail, counts its closest surface), logged and put in the summary; returns
+// the smallest.
+Real report_clearances(const BodyContact& contact, const std::vector<RigidTransform>& placement,
+                       Json& summary, Log& log) {
+  const std::vector<Real> c = contact.clearances(placement);
+  std::vector<std::pair<std::string, Real>> closest;  // per pair of bodies, first seen first
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const std::string name = contact.first(k) + " to " + contact.second(k);
+    auto found = std::find_if(closest.begin(), closest.end(),
+                              [&](const auto& p) { return p.first == name; });
+    if (found == closest.end())
+      closest.emplace_back(name, c[k]);
+    else
+      found->second = std::min(found->second, c[k]);
+  }
+  Json pairs = Json::array();
+  Real smallest = std::numeric_limits<Real>::infinity();
+  for (const auto& [name, clearance] : closest) {
+    std::ostringstream line;
+    line.precision(6);
+    line << "clearance " << name << ": " << clearance
+         << " m (distance between the bodies' surface triangulations)";
+    log.info(line.str());
+    Json j = Json::object();
+    j["bodies"] = name;
+    j["clearance_m"] = clearance;
+    pairs.push_back(j);
+    smallest = std::min(smallest, clearance);
+  }
+  summary["clearances"] = pairs;
+  return smallest;
 }
 
 // Top-level keys of a case in this version, read into this small struct.
@@ -258,8 +295,11 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
       std::vector<RigidTransform> placement;
       for (const ComponentGrid& g : grids)
         placement.push_back(g.transform);
-      BodyContact(grids, body_labels(grids, flow ? flow->bodies : std::vector<FreeBodySpec>{}))
-          .require_apart(placement, assembly_options.contact_clearance);
+      const BodyContact contact(
+          grids, body_labels(grids, flow ? flow->bodies : std::vector<FreeBodySpec>{}));
+      contact.require_apart(placement, assembly_options.contact_clearance);
+      if (contact.n_pairs() > 0)
+        summary["clearance_m"] = report_clearances(contact, placement, summary, log);
     }
     std::unique_ptr<CaseAssembly> assembly;
     if (needs_assembly(grids)) {
@@ -267,6 +307,8 @@ int execute(Mode mode, const CaseDocument& doc, const std::string& case_label,
           assemble_case(grids, assembly_options, log,
                         header.write_vtk ? out.vtk() / "orphans.vtp" : std::filesystem::path{});
       summary["assembly"] = assembly_json(*assembly);
+      summary["orphans_total"] = static_cast<long long>(assembly->connectivity.orphans.size());
+      summary["assembly_time_s"] = assembly->connectivity.seconds;
     }
     Json grid_json = mesh_grids(grids, out, header.write_vtk, comm, log, assembly.get());
     summary["cells_total"] = static_cast<long long>(cells_total);

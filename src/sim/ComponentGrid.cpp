@@ -102,6 +102,13 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
       grid.transform = read_transform(*t);
     if (g.has("priority"))
       grid.priority = g.required<int>("priority");
+    if (g.has("body")) {
+      grid.body = g.required<std::string>("body");
+      if (!grid.body_surface) {
+        throw InputError(g.where("body") + ": " + g.path() + ".body: grid '" + grid.name +
+                         "' wraps no body (its generator makes no body surface)");
+      }
+    }
     if (auto m = g.optional_section("motion"))
       grid.motion = read_grid_motion(*m, grid.transform.translation);
 

@@ -44,6 +44,10 @@ struct ComponentGrid {
   std::vector<std::string> notes;  ///< the generator's choices
   /// Overset: overrides cell size when grids overlap (higher wins).
   std::optional<int> priority;
+  /// The body the grid's surface belongs to (`body:`), so that grids of one
+  /// body (a hull and its sail) are not paired for clearance; a free body
+  /// listing the grid names it too. Absent: the grid is its own body.
+  std::optional<std::string> body;
   /// A prescribed rigid motion (`motion:`); the grid stays where it is placed
   /// when absent.
   std::optional<GridMotion> motion;

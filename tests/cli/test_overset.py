@@ -68,6 +68,34 @@ class OversetTest(unittest.TestCase):
             flow = json.loads((out / "summary.json").read_text())["flow"]
             self.assertLess(flow["max_velocity_deviation"], 1e-12)
 
+    def test_tanker_and_submarine_configurations_assemble_without_orphans(self):
+        # Issue 7: the study's C1 (half domain, sail tip 4 m under the keel)
+        # and C5 (crossing, 9 m) configurations, every grid generated.
+        for case, clearance in (("overtaking-static", 4.0), ("crossing-static", 9.0)):
+            out = self.tmp / case
+            r = run("mesh", SOURCE / f"cases/interaction/{case}.yaml", "--out", out)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            summary = json.loads((out / "summary.json").read_text())
+            self.assertEqual(summary["orphans_total"], 0, case)
+            self.assertAlmostEqual(summary["clearance_m"], clearance, delta=0.01, msg=case)
+            self.assertGreater(summary["cells_total"], 100000)
+            self.assertGreater(summary["assembly_time_s"], 0.0)
+            names = [g["name"] for g in summary["assembly"]["grids"]]
+            self.assertIn("sail", names)
+            self.assertIn("tanker", names)
+            # Holes cut in the background by both bodies, for ParaView to hide.
+            iblank = cell_array(out / "vtk/background.vtu", "iblank")
+            self.assertIn(0.0, iblank.tolist())
+            self.assertIn("clearance tanker to submarine:", r.stdout + r.stderr)
+
+    def test_body_key_needs_a_grid_that_wraps_a_body(self):
+        r = run("check", SOURCE / "cases/interaction/overtaking-static.yaml",
+                "--set", "grids.background.body=submarine")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("--set grids.background.body=submarine", r.stderr)  # where it came from
+        self.assertIn("grids[0].body", r.stderr)
+        self.assertIn("wraps no body", r.stderr)
+
     def test_orphans_above_the_limit_stop_with_the_grid_and_count(self):
         # The O-grid pushed past the background's edge: its outer cells there
         # have no donor.

@@ -59,6 +59,33 @@ TEST(AppendageGrid, CountsFoldsAndValidCells) {
   }
 }
 
+TEST(AppendageGrid, OneSideEndsOnTheChordPlane) {
+  const AppendageForm form(fin());
+  for (HullSides sides : {HullSides::y_negative, HullSides::y_positive}) {
+    AppendageGridOptions o = small_grid();
+    o.sides = sides;
+    const GeneratedGrid g = make_appendage_grid(form, o, "fin");
+    const MeshTopology& t = g.topology;
+    const Index n = o.n_span, half = o.n_around / 2, m = o.n_radial;
+    EXPECT_EQ(t.n_cells(), n * half * m);
+    // Cut at the leading and trailing edges along the span, and at both folds.
+    EXPECT_EQ(test::patch_size(t, "symmetry"), (2 * n + 2 * half) * m);
+    const MeshGeometry geo = test::expect_valid_cells(t);
+    const Real side = sides == HullSides::y_negative ? -1.0 : 1.0;
+    for (Index c = 0; c < t.n_cells(); ++c)
+      EXPECT_GT(side * geo.cell_centre[c].y(), 0.0);
+    const Patch& cut = t.patches[static_cast<std::size_t>(t.find_patch("symmetry"))];
+    for (Index f = cut.first_face; f < cut.first_face + cut.n_faces; ++f) {
+      EXPECT_NEAR(geo.face_centre[f].y(), 0.0, 1e-12);
+      EXPECT_NEAR(geo.face_area[f].normalized().y(), -side, 1e-9);
+    }
+    // The body is the whole fin.
+    test::expect_closed_outward(*g.body_surface);
+    const GeneratedGrid whole = make_appendage_grid(form, small_grid(), "fin");
+    EXPECT_NEAR(g.body_surface->enclosed_volume(), whole.body_surface->enclosed_volume(), 1e-12);
+  }
+}
+
 TEST(AppendageGrid, BodyVolumeConvergesAtSecondOrder) {
   const AppendageForm form(fin());
   Real volume[3];
