@@ -12,6 +12,7 @@
 #include "grids/SphereOGrid.hpp"
 #include "grids/SubmarineMeridian.hpp"
 #include "grids/SuboffMeridian.hpp"
+#include "grids/WallSpacing.hpp"
 
 namespace oversea {
 namespace {
@@ -19,28 +20,28 @@ namespace {
 // Options that generators cannot check themselves with file positions are
 // range-checked here; the generators still validate relations between options.
 
-AxisStretching read_stretching(const CaseSection& s) {
+AxisStretching read_stretching(const CaseSection& s, const GridFamily& f) {
   AxisStretching a;
   const std::string kind = s.choice("kind", {"uniform", "geometric", "both-ends", "core"});
   if (kind == "geometric") {
     a.kind = AxisSpacing::geometric;
-    a.growth_ratio = s.required<double>("growth_ratio", Range::positive());
+    a.growth_ratio = f.growth(s.required<double>("growth_ratio", Range::positive()));
   } else if (kind == "both-ends") {
     a.kind = AxisSpacing::both_ends;
-    a.first_cell_height = s.required<double>("first_cell_height", Range::positive());
+    a.first_cell_height = f.spacing(s.required<double>("first_cell_height", Range::positive()));
   } else if (kind == "core") {
     // make_cartesian_box checks from/to against the box and core_cells
     // against the direction's cell count.
     a.kind = AxisSpacing::core;
     a.from = s.required<double>("from");
     a.to = s.required<double>("to");
-    a.core_cells = s.required<int>("core_cells", Range::at_least(1));
+    a.core_cells = f.count(s.required<int>("core_cells", Range::at_least(1)));
   }
   s.finish();
   return a;
 }
 
-GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name) {
+GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name, const GridFamily& f) {
   CartesianBoxOptions o;
   const Vec3 lo = s.required<Vec3>("min");
   const Vec3 hi = s.required<Vec3>("max");
@@ -58,16 +59,16 @@ GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name) {
   }
   o.x_min = lo.x(), o.y_min = lo.y(), o.z_min = lo.z();
   o.x_max = hi.x(), o.y_max = hi.y(), o.z_max = hi.z();
-  o.nx = cells[0], o.ny = cells[1], o.nz = cells[2];
+  o.nx = f.count(cells[0]), o.ny = f.count(cells[1]), o.nz = f.count(cells[2]);
   o.two_d = s.optional<bool>("two_d", false);
   o.distortion = s.optional<double>("distortion", 0.0);
   if (auto st = s.optional_section("stretching")) {
     if (auto x = st->optional_section("x"))
-      o.x_spacing = read_stretching(*x);
+      o.x_spacing = read_stretching(*x, f);
     if (auto y = st->optional_section("y"))
-      o.y_spacing = read_stretching(*y);
+      o.y_spacing = read_stretching(*y, f);
     if (auto z = st->optional_section("z"))
-      o.z_spacing = read_stretching(*z);
+      o.z_spacing = read_stretching(*z, f);
     st->finish();
   }
   for (const CaseSection& split : s.optional_sections("split")) {
@@ -85,47 +86,33 @@ GeneratedGrid cartesian_box(const CaseSection& s, const std::string& name) {
   return make_cartesian_box(o, name);
 }
 
-GeneratedGrid circle_o_grid(const CaseSection& s, const std::string& name) {
+GeneratedGrid circle_o_grid(const CaseSection& s, const std::string& name, const GridFamily& f) {
   CircleOGridOptions o;
   o.radius = s.required<double>("radius", Range::positive());
   o.outer_radius = s.required<double>("outer_radius", Range::positive());
-  o.n_around = s.required<int>("n_around", Range::at_least(4));
-  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
-  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
-  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  o.n_around = f.count(s.required<int>("n_around", Range::at_least(4)));
+  o.first_cell_height = f.spacing(s.required<double>("first_cell_height", Range::positive()));
+  o.growth_ratio =
+      f.growth(s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0)));
+  o.n_radial = f.count(s.optional<int>("n_radial", 0, Range::non_negative()));
   o.thickness = s.optional<double>("thickness", o.thickness, Range::positive());
-  o.n_z = s.optional<int>("n_z", 1, Range::at_least(1));
+  o.n_z = f.count(s.optional<int>("n_z", 1, Range::at_least(1)));
   s.finish();
   return make_circle_o_grid(o, name);
 }
 
-GeneratedGrid sphere_o_grid(const CaseSection& s, const std::string& name) {
+GeneratedGrid sphere_o_grid(const CaseSection& s, const std::string& name, const GridFamily& f) {
   SphereOGridOptions o;
   o.radius = s.required<double>("radius", Range::positive());
   o.outer_radius = s.required<double>("outer_radius", Range::positive());
-  o.n_per_edge = s.required<int>("n_per_edge", Range::at_least(1));
-  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
-  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
-  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
+  o.n_per_edge = f.count(s.required<int>("n_per_edge", Range::at_least(1)));
+  o.first_cell_height = f.spacing(s.required<double>("first_cell_height", Range::positive()));
+  o.growth_ratio =
+      f.growth(s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0)));
+  o.n_radial = f.count(s.optional<int>("n_radial", 0, Range::non_negative()));
   s.finish();
   return make_sphere_o_grid(o, name);
 }
-
-// The wall-normal layer keys the body grids share.
-template <class Options>
-void read_wall_layers(const CaseSection& s, Options& o) {
-  o.outer_distance = s.required<double>("outer_distance", Range::positive());
-  o.first_cell_height = s.required<double>("first_cell_height", Range::positive());
-  o.growth_ratio = s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0));
-  o.n_radial = s.optional<int>("n_radial", 0, Range::non_negative());
-}
-
-// A meridian read from `profile`, with a note on where it comes from for the
-// grid's log (the table's own description says only how it is sampled).
-struct ProfileReading {
-  RadiusProfile profile;
-  std::string origin;
-};
 
 // Runs a meridian or form builder, prefixing its errors (relations between options,
 // which the key ranges cannot express) with the section's position.
@@ -137,6 +124,54 @@ auto build_at(const CaseSection& s, Build&& build) {
     throw InputError(s.where() + ": " + s.path() + ": " + e.what());
   }
 }
+
+// The wall-normal layer keys the body grids share: the first cell's height
+// given, or chosen for a y+ (`wall_y_plus: {target, speed,
+// kinematic_viscosity, length}`); returns the note saying how it was chosen.
+template <class Options>
+std::string read_wall_layers(const CaseSection& s, const GridFamily& f, Options& o) {
+  o.outer_distance = s.required<double>("outer_distance", Range::positive());
+  std::string note;
+  if (s.has("wall_y_plus")) {
+    if (s.has("first_cell_height")) {
+      throw InputError(s.where("wall_y_plus") + ": " + s.path() +
+                       ": give either first_cell_height or wall_y_plus, not both");
+    }
+    const CaseSection w = s.section("wall_y_plus");
+    WallYPlusTarget t;
+    t.y_plus = w.required<double>("target", Range::positive());
+    t.speed = w.required<double>("speed", Range::positive());
+    t.kinematic_viscosity = w.required<double>("kinematic_viscosity", Range::positive());
+    t.length = w.required<double>("length", Range::positive());
+    w.finish();
+    const WallSpacing spacing =
+        build_at(w, [&] { return wall_spacing_for_y_plus(t, "wall_y_plus: "); });
+    o.first_cell_height = f.spacing(spacing.first_cell_height);
+    note = "wall: " + spacing.describe(t);
+    if (f.level() != GridLevel::medium)
+      note += "; scaled by the grid family to " + std::to_string(o.first_cell_height) + " m";
+  } else {
+    o.first_cell_height = f.spacing(s.required<double>("first_cell_height", Range::positive()));
+  }
+  o.growth_ratio =
+      f.growth(s.optional<double>("growth_ratio", o.growth_ratio, Range::at_least(1.0)));
+  o.n_radial = f.count(s.optional<int>("n_radial", 0, Range::non_negative()));
+  return note;
+}
+
+// Puts the wall spacing's note first among the grid's notes.
+GeneratedGrid with_note(GeneratedGrid grid, const std::string& note) {
+  if (!note.empty())
+    grid.notes.insert(grid.notes.begin(), note);
+  return grid;
+}
+
+// A meridian read from `profile`, with a note on where it comes from for the
+// grid's log (the table's own description says only how it is sampled).
+struct ProfileReading {
+  RadiusProfile profile;
+  std::string origin;
+};
 
 ProfileReading read_profile(const CaseSection& s) {
   const std::string type = s.choice("type", {"spheroid", "table", "suboff", "submarine"});
@@ -191,13 +226,14 @@ ProfileReading read_profile(const CaseSection& s) {
   return {RadiusProfile::table(std::move(x), std::move(r)), ""};
 }
 
-GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) {
+GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name,
+                                 const GridFamily& f) {
   BodyOfRevolutionOptions o;
   const ProfileReading profile = read_profile(s.section("profile"));
-  o.n_axial = s.required<int>("n_axial", Range::at_least(2));
-  o.n_around = s.required<int>("n_around", Range::at_least(3));
-  read_wall_layers(s, o);
-  o.end_spacing = s.optional<double>("end_spacing", 0.0, Range::non_negative());
+  o.n_axial = f.count(s.required<int>("n_axial", Range::at_least(2)));
+  o.n_around = f.count(s.required<int>("n_around", Range::at_least(3)));
+  const std::string wall_note = read_wall_layers(s, f, o);
+  o.end_spacing = f.spacing(s.optional<double>("end_spacing", 0.0, Range::non_negative()));
   o.normal_smoothing =
       s.optional<double>("normal_smoothing", o.normal_smoothing, Range::non_negative());
   const std::vector<RevolutionSector> sectors = {
@@ -214,13 +250,13 @@ GeneratedGrid body_of_revolution(const CaseSection& s, const std::string& name) 
     }
   }
   s.finish();
-  GeneratedGrid grid = make_body_of_revolution(profile.profile, o, name);
+  GeneratedGrid grid = with_note(make_body_of_revolution(profile.profile, o, name), wall_note);
   if (!profile.origin.empty())
     grid.notes.insert(grid.notes.begin(), profile.origin);
   return grid;
 }
 
-GeneratedGrid refined_box(const CaseSection& s, const std::string& name) {
+GeneratedGrid refined_box(const CaseSection& s, const std::string& name, const GridFamily& f) {
   RefinedBoxOptions o;
   o.min = s.required<Vec3>("min");
   o.max = s.required<Vec3>("max");
@@ -230,7 +266,7 @@ GeneratedGrid refined_box(const CaseSection& s, const std::string& name) {
                      ".cells: expected 3 cell counts [nx, ny, nz], got " +
                      std::to_string(cells.size()));
   }
-  o.nx = cells[0], o.ny = cells[1], o.nz = cells[2];
+  o.nx = f.count(cells[0]), o.ny = f.count(cells[1]), o.nz = f.count(cells[2]);
   for (const CaseSection& box : s.sections("boxes")) {
     o.boxes.push_back({box.required<Vec3>("min"), box.required<Vec3>("max")});
     box.finish();
@@ -276,17 +312,17 @@ ShipHullForm read_ship_hull_form(const CaseSection& s) {
   return build_at(s, [&] { return ShipHullForm(o); });
 }
 
-GeneratedGrid ship_hull(const CaseSection& s, const std::string& name) {
+GeneratedGrid ship_hull(const CaseSection& s, const std::string& name, const GridFamily& f) {
   const ShipHullForm form = read_ship_hull_form(s.section("hull"));
   ShipHullGridOptions o;
-  o.n_axial = s.required<int>("n_axial", Range::at_least(4));
-  o.n_around = s.required<int>("n_around", Range::at_least(2));
-  read_wall_layers(s, o);
+  o.n_axial = f.count(s.required<int>("n_axial", Range::at_least(4)));
+  o.n_around = f.count(s.required<int>("n_around", Range::at_least(2)));
+  const std::string wall_note = read_wall_layers(s, f, o);
   o.curvature_weight =
       s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
   o.sides = read_sides(s);
   s.finish();
-  return make_ship_hull_grid(form, o, name);
+  return with_note(make_ship_hull_grid(form, o, name), wall_note);
 }
 
 AppendageForm read_appendage_form(const CaseSection& s) {
@@ -303,17 +339,19 @@ AppendageForm read_appendage_form(const CaseSection& s) {
   return build_at(s, [&] { return AppendageForm(o); });
 }
 
-GeneratedGrid naca_appendage(const CaseSection& s, const std::string& name) {
+GeneratedGrid naca_appendage(const CaseSection& s, const std::string& name, const GridFamily& f) {
   const AppendageForm form = read_appendage_form(s.section("section"));
   AppendageGridOptions o;
-  o.n_span = s.required<int>("n_span", Range::at_least(4));
+  o.n_span = f.count(s.required<int>("n_span", Range::at_least(4)));
   o.n_around = s.required<int>("n_around", Range::at_least(8));
-  read_wall_layers(s, o);
+  if (o.n_around % 2 == 0)  // an odd count is reported as such by the generator
+    o.n_around = f.even_count(o.n_around);
+  const std::string wall_note = read_wall_layers(s, f, o);
   o.curvature_weight =
       s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
   o.sides = read_sides(s);
   s.finish();
-  return make_appendage_grid(form, o, name);
+  return with_note(make_appendage_grid(form, o, name), wall_note);
 }
 
 }  // namespace
@@ -335,7 +373,8 @@ std::vector<GridGeneratorEntry> grid_generators() {
   };
 }
 
-GeneratedGrid generate_grid(const CaseSection& generator, const std::string& grid_name) {
+GeneratedGrid generate_grid(const CaseSection& generator, const std::string& grid_name,
+                            const GridFamily& family) {
   const auto entries = grid_generators();
   std::vector<std::string> names;
   for (const auto& e : entries)
@@ -343,7 +382,7 @@ GeneratedGrid generate_grid(const CaseSection& generator, const std::string& gri
   const std::string type = generator.choice("type", names);
   for (const auto& e : entries) {
     if (e.name == type)
-      return e.generate(generator, grid_name);
+      return e.generate(generator, grid_name, family);
   }
   throw std::logic_error("generate_grid: registry lost '" + type + "'");
 }

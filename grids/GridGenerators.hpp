@@ -9,12 +9,13 @@
 
 #include "core/CaseSection.hpp"
 #include "grids/GeneratedGrid.hpp"
+#include "grids/GridFamily.hpp"
 
 namespace oversea {
 
 /// Builds a grid from its `generator` section (already positioned on it).
-using GridGenerator =
-    std::function<GeneratedGrid(const CaseSection& generator, const std::string& grid_name)>;
+using GridGenerator = std::function<GeneratedGrid(
+    const CaseSection& generator, const std::string& grid_name, const GridFamily& family)>;
 
 /// One named generator with a one-line description for `--help`-style listings.
 struct GridGeneratorEntry {
@@ -26,8 +27,10 @@ struct GridGeneratorEntry {
 /// The generators this build knows, in listing order.
 std::vector<GridGeneratorEntry> grid_generators();
 
-/// Reads `generator.type`, then the generator's own keys, and builds the grid.
+/// Reads `generator.type`, then the generator's own keys, and builds the grid
+/// at the family's level (counts and spacings scaled; medium as written).
 /// Throws InputError (with file:line) for an unknown type or bad options.
-GeneratedGrid generate_grid(const CaseSection& generator, const std::string& grid_name);
+GeneratedGrid generate_grid(const CaseSection& generator, const std::string& grid_name,
+                            const GridFamily& family = GridFamily{});
 
 }  // namespace oversea

@@ -64,6 +64,13 @@ const std::vector<std::string>& boundary_types() {
 std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
   std::vector<ComponentGrid> grids;
   std::set<std::string> names;
+  GridFamily family;
+  if (root.has("grid_family")) {
+    const std::string level = root.choice("grid_family", {"coarse", "medium", "fine"});
+    family = GridFamily(level == "coarse"   ? GridLevel::coarse
+                        : level == "medium" ? GridLevel::medium
+                                            : GridLevel::fine);
+  }
   for (const CaseSection& g : root.sections("grids")) {
     ComponentGrid grid;
     grid.name = g.required<std::string>("name");
@@ -87,11 +94,19 @@ std::vector<ComponentGrid> read_component_grids(const CaseSection& root) {
     GeneratedGrid made;
     if (generated) {
       const CaseSection gen = g.section("generator");
-      made = generate_grid(gen, grid.name);
+      made = generate_grid(gen, grid.name, family);
+      if (family.level() != GridLevel::medium)
+        made.notes.insert(made.notes.begin(), family.describe());
       grid.generator = gen.required<std::string>("type");
     } else {
       // Grid files are found next to the case file, as its includes are.
       const CaseSection import = g.section("import");
+      if (family.level() != GridLevel::medium) {
+        throw InputError(root.where("grid_family") + ": grid_family: " + to_string(family.level()) +
+                         " refines generated grids, but grid '" + grid.name +
+                         "' is imported from a file; give its levels as separate files, or "
+                         "leave grid_family out");
+      }
       made = import_grid(import, grid.name, std::filesystem::path(g.file()).parent_path());
       grid.generator = import.required<std::string>("format") + " import";
     }

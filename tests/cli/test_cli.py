@@ -225,6 +225,28 @@ class CliTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2)
         self.assertIn("expected 'generator' (a grid generator) or 'import'", r.stderr)
 
+    def test_grid_family_refines_every_generated_grid_by_root_two(self):
+        cells = {}
+        for level in ("coarse", "medium", "fine"):
+            out = self.tmp / level
+            r = run("mesh", SOURCE / "cases/meshing/str-submarine-hull.yaml", "--out", out,
+                    "--set", f"grid_family={level}")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            cells[level] = self.summary(out)["cells_total"]
+            if level != "medium":
+                self.assertIn(f"grid family: {level} (ratio", r.stdout)
+        # About 2√2 = 2.83 more cells per level, √2 in each direction.
+        self.assertAlmostEqual(cells["medium"] / cells["coarse"], 2.83, delta=0.2)
+        self.assertAlmostEqual(cells["fine"] / cells["medium"], 2.83, delta=0.2)
+        # Imported grids cannot be refined by the key: a clear error.
+        r = run("check", SOURCE / "cases/meshing/imported-plot3d.yaml", "--set", "grid_family=fine")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("grid_family: fine refines generated grids", r.stderr)
+        r = run("check", SOURCE / "cases/meshing/str-submarine-hull.yaml", "--set", "grid_family=finest")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("grid_family", r.stderr)
+        self.assertIn("coarse", r.stderr)
+
     def test_run_says_no_solver_yet(self):
         out = self.tmp / "out"
         r = run("run", self.write_case(SPHERE_CASE), "--out", out)
