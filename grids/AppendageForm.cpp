@@ -25,6 +25,8 @@ void validate(const AppendageFormOptions& o) {
     m << "thickness_ratio (" << o.thickness_ratio << ") must lie in [0.04, 0.4]";
   } else if (!positive(o.span)) {
     m << "span (" << o.span << " m) must be positive";
+  } else if (!(o.taper_axis >= 0 && o.taper_axis <= 1)) {
+    m << "taper_axis (" << o.taper_axis << ") must lie in [0, 1] (0 leading edge, 1 trailing edge)";
   } else if (!(o.taper >= 0.2 && o.taper <= 1.5)) {
     m << "taper (" << o.taper << ") must lie in [0.2, 1.5]";
   } else if (!(std::isfinite(o.tip_cap) && o.tip_cap >= 0 && o.tip_cap < o.span)) {
@@ -41,26 +43,32 @@ void validate(const AppendageFormOptions& o) {
   throw InputError(m.str());
 }
 
-// d(y_t)/dβ for x = (1 − cos β)/2: finite at the leading edge, where dy_t/dx
-// is not (√x = sin(β/2), dx/dβ = sin β / 2).
-Real thickness_rate(Real beta, Real t) {
-  const Real x = 0.5 * (1 - std::cos(beta));
-  const Real smooth = -0.1260 - 2 * 0.3516 * x + 3 * 0.2843 * x * x - 4 * 0.1036 * x * x * x;
-  return 5 * t * (0.5 * 0.2969 * std::cos(0.5 * beta) + smooth * 0.5 * std::sin(beta));
+SectionThickness section_of(const AppendageFormOptions& o) {
+  switch (o.profile) {
+    case SectionProfile::suboff_sail:
+      return SectionThickness::suboff_sail();
+    case SectionProfile::suboff_fin:
+      return SectionThickness::suboff_fin();
+    case SectionProfile::naca:
+      break;
+  }
+  return SectionThickness::naca(o.thickness_ratio);
 }
 
-// Radius of the circle tangent to the closed-edge section at x and centred
-// on the chord line, the foot of the normal there.
-Real tangent_radius(Real x, Real t) {
-  const Real y = naca_half_thickness(x, t, true), slope = naca_half_thickness_slope(x, t, true);
+// Radius of the circle tangent to the section at x and centred on the chord
+// line, the foot of the normal there.
+Real tangent_radius(const SectionThickness& section, Real x) {
+  const Real y = section.half_thickness(x), slope = section.slope(x);
   return y * std::sqrt(1 + slope * slope);
 }
 
 }  // namespace
 
-AppendageForm::AppendageForm(const AppendageFormOptions& options) : m_o(options) {
+AppendageForm::AppendageForm(const AppendageFormOptions& options)
+    : m_o(options), m_section(SectionThickness::naca(0.2)) {
   validate(m_o);
-  const Real t = m_o.thickness_ratio;
+  m_section = section_of(m_o);
+  const Real t = m_section.thickness_ratio();
   m_tip_cap = m_o.tip_cap > 0 ? m_o.tip_cap : 0.5 * t * m_o.chord * m_o.taper;
   if (!(m_tip_cap < m_o.span)) {
     std::ostringstream m;
@@ -84,19 +92,19 @@ AppendageForm::AppendageForm(const AppendageFormOptions& options) : m_o(options)
   Real lo = 0.5, hi = 1.0;
   for (int it = 0; it < 200; ++it) {
     const Real mid = 0.5 * (lo + hi);
-    (tangent_radius(mid, t) > r ? lo : hi) = mid;
+    (tangent_radius(m_section, mid) > r ? lo : hi) = mid;
   }
   const Real x_t = 0.5 * (lo + hi);
-  const Real x_centre =
-      x_t + naca_half_thickness(x_t, t, true) * naca_half_thickness_slope(x_t, t, true);
-  const Real psi_t = std::atan2(1.0, -naca_half_thickness_slope(x_t, t, true));
+  const Real x_centre = x_t + m_section.half_thickness(x_t) * m_section.slope(x_t);
+  const Real psi_t = std::atan2(1.0, -m_section.slope(x_t));
   const Real beta_t = std::acos(1 - 2 * x_t);
 
+  // Points at x = (1 − cos β)/2, fine at both edges; the normal from the
+  // slope, (−y', ±1), and exactly −x at the round leading edge.
   auto side = [&](Real beta, Real sign) {
     const Real x = 0.5 * (1 - std::cos(beta));
-    const Real dx = 0.5 * std::sin(beta), dy = thickness_rate(beta, t);
-    m_points.emplace_back(x, sign * naca_half_thickness(x, t, true));
-    m_normals.push_back(Vec2(-dy, sign * dx).normalized());
+    m_points.emplace_back(x, sign * m_section.half_thickness(x));
+    m_normals.push_back(beta == 0 ? Vec2(-1.0, 0.0) : Vec2(-m_section.slope(x), sign).normalized());
   };
   for (int q = 0; q < k_side_samples; ++q)  // −y side, leading edge first
     side(beta_t * q / k_side_samples, -1.0);
@@ -119,6 +127,7 @@ AppendageForm::AppendageForm(const AppendageFormOptions& options) : m_o(options)
     }
   }
   m_width = 2 * y_max;
+  m_trailing_edge = m_points[static_cast<std::size_t>(samples() / 2)].x();
 }
 
 Real AppendageForm::taper(Real z) const {
@@ -224,10 +233,10 @@ Eigen::Vector2d AppendageForm::outline_normal(Real q) const {
 Vec3 AppendageForm::point(Real z, Real r) const {
   const RingPoint rp = ring_point(r);
   const Real sigma = cap_blend(z);
-  const Vec2 mid(0.5, 0.0);
+  const Vec2 mid(0.5, 0.0), axis(m_o.taper_axis * m_trailing_edge, 0.0);
   const Vec2 flat(0.5 + rp.l * half_flat(z), 0.0);
-  const Vec2 p =
-      mid + taper(z) * (sigma * (outline_point(rp.q) - mid) + (1 - sigma) * (flat - mid));
+  const Vec2 p = axis + taper(z) * ((mid - axis) + sigma * (outline_point(rp.q) - mid) +
+                                    (1 - sigma) * (flat - mid));
   return {m_o.chord * p.x(), m_o.chord * p.y(), z};
 }
 
@@ -237,15 +246,16 @@ Vec3 AppendageForm::normal(Real z, Real r) const {
   if (z >= m_o.span)
     return {0, 0, 1};
   // The section's own normal m, and the surface's z-tangent (∂P/∂z, 1):
-  // N ∝ (m, −m·∂P/∂z). The flat's point l is fixed on a cap, so
-  // ∂P/∂z = c[λ'(σ(p − ½) + (1 − σ)(l − ½)) + λσ'(p − l)].
+  // N ∝ (m, −m·∂P/∂z). The flat's point l is fixed on a cap, so with a the
+  // taper's axis ∂P/∂z = c[λ'((½ − a) + σ(p − ½) + (1 − σ)(l − ½)) + λσ'(p − l)].
   const RingPoint rp = ring_point(r);
   const Real sigma = cap_blend(z);
-  const Vec2 mid(0.5, 0.0);
+  const Vec2 mid(0.5, 0.0), axis(m_o.taper_axis * m_trailing_edge, 0.0);
   const Vec2 p = outline_point(rp.q);
   const Vec2 flat(0.5 + rp.l * half_flat(z), 0.0);
   const Vec2 m = outline_normal(rp.q);
-  const Vec2 dp = m_o.chord * (taper_slope(z) * (sigma * (p - mid) + (1 - sigma) * (flat - mid)) +
+  const Vec2 dp = m_o.chord * (taper_slope(z) *
+                                   ((mid - axis) + sigma * (p - mid) + (1 - sigma) * (flat - mid)) +
                                taper(z) * cap_blend_slope(z) * (p - flat));
   return Vec3(m.x(), m.y(), -m.dot(dp)).normalized();
 }
@@ -284,8 +294,8 @@ Real AppendageForm::volume() const {
 std::string AppendageForm::describe() const {
   std::ostringstream d;
   d.precision(4);
-  d << "appendage: NACA 00" << static_cast<int>(std::lround(100 * m_o.thickness_ratio))
-    << " section, chord " << m_o.chord << " m (taper " << m_o.taper << "), span " << m_o.span
+  d << "appendage: " << m_section.describe() << " section (t/c " << m_section.thickness_ratio()
+    << "), chord " << m_o.chord << " m (taper " << m_o.taper << "), span " << m_o.span
     << " m to the tip (cap " << m_tip_cap << " m), root section " << m_o.root_depth
     << " m below the root plane then a " << m_root_cap << " m cap, trailing edge rounded to "
     << m_o.trailing_edge_radius << " c; volume " << volume() << " m^3";

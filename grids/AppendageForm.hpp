@@ -29,20 +29,31 @@
 #include <vector>
 
 #include "core/Types.hpp"
+#include "grids/SectionThickness.hpp"
 
 namespace oversea {
+
+/// The thickness distribution of an appendage's section.
+enum class SectionProfile { naca, suboff_sail, suboff_fin };
 
 /// The appendage's parameters; the names are the case keys of
 /// `generator: {type: naca-appendage, section: {...}}`. Lengths in metres.
 struct AppendageFormOptions {
   /// Chord at the root plane [m]; the STR-like sail's is 1.5 D = 12 m.
   Real chord = 12.0;
+  /// The section: NACA 00tt (`thickness_ratio`), or SUBOFF's sail or stern
+  /// appendage section (their own thickness).
+  SectionProfile profile = SectionProfile::naca;
   /// Thickness over chord of the NACA 00tt section [-]; 0.20 for the sail.
   Real thickness_ratio = 0.20;
   /// Root plane to the tip [m]; the sail's is 6/7 D = 6.857 m.
   Real span = 6.857;
   /// Tip chord over root chord (linear between) [-].
   Real taper = 1.0;
+  /// The chord fraction that stays in line as the chord tapers: 0 a straight
+  /// leading edge, 0.5 mid-chord, 1 a straight trailing edge (SUBOFF's
+  /// stern appendages), of the chord the rounded trailing edge leaves [-].
+  Real taper_axis = 0.5;
   /// Height of the tip cap [m]; 0 takes half the tip section's thickness.
   Real tip_cap = 0.0;
   /// Length of full root section below the root plane, inside the hull [m].
@@ -67,7 +78,7 @@ class AppendageForm {
   Real z_cap_start() const { return m_z_cap; }
   /// Chord [m] and thickness ratio at the root plane.
   Real chord() const { return m_o.chord; }
-  Real thickness_ratio() const { return m_o.thickness_ratio; }
+  Real thickness_ratio() const { return m_section.thickness_ratio(); }
   /// The cap blend σ(z) (1 off the caps, 0 at the ends) and the taper λ(z).
   Real cap_blend(Real z) const;
   Real taper(Real z) const;
@@ -114,10 +125,12 @@ class AppendageForm {
   Real half_flat(Real z) const;
 
   AppendageFormOptions m_o;
+  SectionThickness m_section;
   Real m_z_cap = 0, m_tip_cap = 0, m_root_cap = 0, m_z_root_end = 0;
   std::vector<Eigen::Vector2d> m_points, m_normals;
   Index m_thickest = 0;  // outline sample of the −y side's thickest point
   Real m_area = 0, m_width = 0;
+  Real m_trailing_edge = 1;  // x/c of the rounded trailing edge's tip
 };
 
 }  // namespace oversea

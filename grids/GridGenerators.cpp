@@ -268,7 +268,8 @@ GeneratedGrid refined_box(const CaseSection& s, const std::string& name, const G
   }
   o.nx = f.count(cells[0]), o.ny = f.count(cells[1]), o.nz = f.count(cells[2]);
   for (const CaseSection& box : s.sections("boxes")) {
-    o.boxes.push_back({box.required<Vec3>("min"), box.required<Vec3>("max")});
+    o.boxes.push_back({box.required<Vec3>("min"), box.required<Vec3>("max"),
+                       box.optional<int>("level", 0, Range::at_least(1))});
     box.finish();
   }
   s.finish();
@@ -328,7 +329,18 @@ GeneratedGrid ship_hull(const CaseSection& s, const std::string& name, const Gri
 AppendageForm read_appendage_form(const CaseSection& s) {
   AppendageFormOptions o;
   o.chord = s.required<double>("chord", Range::positive());
-  o.thickness_ratio = s.required<double>("thickness_ratio", Range::between(0.04, 0.4));
+  const std::string profile =
+      s.has("profile") ? s.choice("profile", {"naca", "suboff-sail", "suboff-fin"}) : "naca";
+  if (profile == "naca") {
+    o.thickness_ratio = s.required<double>("thickness_ratio", Range::between(0.04, 0.4));
+  } else {
+    o.profile = profile == "suboff-sail" ? SectionProfile::suboff_sail : SectionProfile::suboff_fin;
+    if (s.has("thickness_ratio")) {
+      throw InputError(s.where("thickness_ratio") + ": " + s.path() + ".thickness_ratio: the " +
+                       profile + " section has its own thickness; remove the key");
+    }
+  }
+  o.taper_axis = s.optional<double>("taper_axis", o.taper_axis, Range::between(0, 1));
   o.span = s.required<double>("span", Range::positive());
   o.taper = s.optional<double>("taper", o.taper, Range::between(0.2, 1.5));
   o.tip_cap = s.optional<double>("tip_cap", o.tip_cap, Range::non_negative());

@@ -1,5 +1,6 @@
 #include "grids/RefinedBox.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -18,64 +19,109 @@ using Cell = std::array<std::int64_t, 3>;
 constexpr std::array<const char*, 6> k_side_patch = {"x_min", "x_max", "y_min",
                                                      "y_max", "z_min", "z_max"};
 
-// The index ranges [lo, hi) of every level, in that level's cell units.
-struct Levels {
-  std::vector<Cell> lo, hi;
-  int finest() const { return static_cast<int>(lo.size()) - 1; }
-  bool exists(int l, const Cell& c) const {
+// A box of cells [lo, hi) in one level's cell units.
+struct Range {
+  Cell lo{}, hi{};
+  bool contains(const Cell& c) const {
     for (int d = 0; d < 3; ++d) {
-      if (c[d] < lo[l][d] || c[d] >= hi[l][d])
-        return false;
-    }
-    return true;
-  }
-  bool refined(int l, const Cell& c) const {
-    if (l >= finest())
-      return false;
-    for (int d = 0; d < 3; ++d) {
-      if (2 * c[d] < lo[l + 1][d] || 2 * c[d] + 2 > hi[l + 1][d])
+      if (c[d] < lo[d] || c[d] >= hi[d])
         return false;
     }
     return true;
   }
 };
 
+// The boxes of every level (level 0: the whole box) and their bounds.
+struct Levels {
+  std::vector<std::vector<Range>> boxes;
+  std::vector<Range> bounds;
+  int finest() const { return static_cast<int>(boxes.size()) - 1; }
+  bool exists(int l, const Cell& c) const {
+    return std::any_of(boxes[l].begin(), boxes[l].end(),
+                       [&](const Range& r) { return r.contains(c); });
+  }
+  // Boxes are snapped to their parents' cells, so a cell is refined when its
+  // first child is in a finer box.
+  bool refined(int l, const Cell& c) const {
+    return l < finest() && exists(l + 1, {2 * c[0], 2 * c[1], 2 * c[2]});
+  }
+};
+
 Levels snap_boxes(const RefinedBoxOptions& o, const std::string& where) {
-  Levels levels;
   const Cell n = {o.nx, o.ny, o.nz};
-  levels.lo.push_back({0, 0, 0});
-  levels.hi.push_back(n);
-  const Vec3 size = o.max - o.min;
+  // Levels given, or a chain of nested boxes (each one level finer).
+  const bool chained = std::all_of(o.boxes.begin(), o.boxes.end(),
+                                   [](const RefinementBox& b) { return b.level == 0; });
+  int finest = 0;
   for (std::size_t b = 0; b < o.boxes.size(); ++b) {
-    const int parent = static_cast<int>(b);
-    Cell lo{}, hi{};
-    for (int d = 0; d < 3; ++d) {
-      const Real h = size[d] / static_cast<Real>(n[d] << parent);  // the parent's spacing
-      const auto p_lo =
-          static_cast<std::int64_t>(std::floor((o.boxes[b].min[d] - o.min[d]) / h + 1e-9));
-      const auto p_hi =
-          static_cast<std::int64_t>(std::ceil((o.boxes[b].max[d] - o.min[d]) / h - 1e-9));
-      const std::int64_t parent_lo = levels.lo[parent][d], parent_hi = levels.hi[parent][d];
-      const std::int64_t domain_hi = n[d] << parent;
-      const bool lo_ok = p_lo >= parent_lo + 1 || (p_lo == 0 && parent_lo == 0);
-      const bool hi_ok = p_hi <= parent_hi - 1 || (p_hi == domain_hi && parent_hi == domain_hi);
-      if (!(p_hi > p_lo) || !lo_ok || !hi_ok) {
+    const int level = chained ? static_cast<int>(b) + 1 : o.boxes[b].level;
+    if (level < 1) {
+      throw InputError(where + "refinement box " + std::to_string(b + 1) +
+                       ": give every box a level (1 or more) or none");
+    }
+    finest = std::max(finest, level);
+  }
+  Levels levels;
+  levels.boxes.resize(static_cast<std::size_t>(finest + 1));
+  levels.boxes[0].push_back({{0, 0, 0}, n});
+  const Vec3 size = o.max - o.min;
+  for (int level = 1; level <= finest; ++level) {
+    const int parent = level - 1;
+    for (std::size_t b = 0; b < o.boxes.size(); ++b) {
+      if ((chained ? static_cast<int>(b) + 1 : o.boxes[b].level) != level)
+        continue;
+      Range snapped;  // in the parent's cells
+      Vec3 h;
+      for (int d = 0; d < 3; ++d) {
+        h[d] = size[d] / static_cast<Real>(n[d] << parent);
+        snapped.lo[d] =
+            static_cast<std::int64_t>(std::floor((o.boxes[b].min[d] - o.min[d]) / h[d] + 1e-9));
+        snapped.hi[d] =
+            static_cast<std::int64_t>(std::ceil((o.boxes[b].max[d] - o.min[d]) / h[d] - 1e-9));
+      }
+      // Inside one parent box with a parent cell to spare on every side,
+      // except where both reach the domain's boundary.
+      auto fits = [&](const Range& p) {
+        for (int d = 0; d < 3; ++d) {
+          const std::int64_t domain_hi = n[d] << parent;
+          const bool lo_ok = snapped.lo[d] >= p.lo[d] + 1 || (snapped.lo[d] == 0 && p.lo[d] == 0);
+          const bool hi_ok =
+              snapped.hi[d] <= p.hi[d] - 1 || (snapped.hi[d] == domain_hi && p.hi[d] == domain_hi);
+          if (!(snapped.hi[d] > snapped.lo[d]) || !lo_ok || !hi_ok)
+            return false;
+        }
+        return true;
+      };
+      if (std::none_of(levels.boxes[parent].begin(), levels.boxes[parent].end(), fits)) {
         std::ostringstream m;
-        m << where << "refinement box " << b + 1 << " ("
-          << "xyz"[d] << " from " << o.boxes[b].min[d] << " to " << o.boxes[b].max[d]
-          << " m) must lie inside "
-          << (parent == 0 ? std::string("the box") : "refinement box " + std::to_string(parent))
-          << " ("
-          << "xyz"[d] << " from " << o.min[d] + parent_lo * h << " to " << o.min[d] + parent_hi * h
-          << " m) and keep one of its cells (" << h
+        m << where << "refinement box " << b + 1 << " (level " << level << ", x "
+          << o.min.x() + snapped.lo[0] * h.x() << " to " << o.min.x() + snapped.hi[0] * h.x()
+          << ", y " << o.min.y() + snapped.lo[1] * h.y() << " to "
+          << o.min.y() + snapped.hi[1] * h.y() << ", z " << o.min.z() + snapped.lo[2] * h.z()
+          << " to " << o.min.z() + snapped.hi[2] * h.z() << " m once snapped) must lie inside "
+          << (parent == 0 ? std::string("the box") : "one level-" + std::to_string(parent) + " box")
+          << " and keep one of its cells (" << h.x() << " x " << h.y() << " x " << h.z()
           << " m) clear of its sides, except at the domain's boundary";
         throw InputError(m.str());
       }
-      lo[d] = 2 * p_lo;
-      hi[d] = 2 * p_hi;
+      levels.boxes[level].push_back({{2 * snapped.lo[0], 2 * snapped.lo[1], 2 * snapped.lo[2]},
+                                     {2 * snapped.hi[0], 2 * snapped.hi[1], 2 * snapped.hi[2]}});
     }
-    levels.lo.push_back(lo);
-    levels.hi.push_back(hi);
+    if (levels.boxes[level].empty()) {
+      throw InputError(where + "no refinement box at level " + std::to_string(level) +
+                       ", between levels " + std::to_string(level - 1) + " and " +
+                       std::to_string(level + 1));
+    }
+  }
+  for (const auto& boxes : levels.boxes) {
+    Range bound = boxes.front();
+    for (const Range& r : boxes) {
+      for (int d = 0; d < 3; ++d) {
+        bound.lo[d] = std::min(bound.lo[d], r.lo[d]);
+        bound.hi[d] = std::max(bound.hi[d], r.hi[d]);
+      }
+    }
+    levels.bounds.push_back(bound);
   }
   return levels;
 }
@@ -112,10 +158,11 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
   std::unordered_set<std::uint64_t> corners;
   for (int l = 0; l <= finest; ++l) {
     const std::int64_t size = scale >> l;
-    for (std::int64_t k = levels.lo[l][2]; k < levels.hi[l][2]; ++k) {
-      for (std::int64_t j = levels.lo[l][1]; j < levels.hi[l][1]; ++j) {
-        for (std::int64_t i = levels.lo[l][0]; i < levels.hi[l][0]; ++i) {
-          if (levels.refined(l, {i, j, k}))
+    const Range& bound = levels.bounds[l];
+    for (std::int64_t k = bound.lo[2]; k < bound.hi[2]; ++k) {
+      for (std::int64_t j = bound.lo[1]; j < bound.hi[1]; ++j) {
+        for (std::int64_t i = bound.lo[0]; i < bound.hi[0]; ++i) {
+          if (!levels.exists(l, {i, j, k}) || levels.refined(l, {i, j, k}))
             continue;
           for (int q = 0; q < 8; ++q)
             corners.insert(
@@ -165,11 +212,12 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
   std::vector<Index> leaves(static_cast<std::size_t>(finest + 1), 0);
   for (int l = 0; l <= finest; ++l) {
     const std::int64_t size = scale >> l;  // this level's cell, in lattice units
-    for (std::int64_t k = levels.lo[l][2]; k < levels.hi[l][2]; ++k) {
-      for (std::int64_t j = levels.lo[l][1]; j < levels.hi[l][1]; ++j) {
-        for (std::int64_t i = levels.lo[l][0]; i < levels.hi[l][0]; ++i) {
+    const Range& bound = levels.bounds[l];
+    for (std::int64_t k = bound.lo[2]; k < bound.hi[2]; ++k) {
+      for (std::int64_t j = bound.lo[1]; j < bound.hi[1]; ++j) {
+        for (std::int64_t i = bound.lo[0]; i < bound.hi[0]; ++i) {
           const Cell c = {i, j, k};
-          if (levels.refined(l, c))
+          if (!levels.exists(l, c) || levels.refined(l, c))
             continue;
           ++leaves[l];
           const Cell corner = {i * size, j * size, k * size};
@@ -227,14 +275,13 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
          << (o.max.x() - o.min.x()) / o.nx * factor << " x "
          << (o.max.y() - o.min.y()) / o.ny * factor << " x "
          << (o.max.z() - o.min.z()) / o.nz * factor << " m";
-    if (l > 0) {
-      const Real hx = step.x() * static_cast<Real>(scale >> l);
-      const Real hy = step.y() * static_cast<Real>(scale >> l);
-      const Real hz = step.z() * static_cast<Real>(scale >> l);
-      note << " in [" << o.min.x() + levels.lo[l][0] * hx << ", "
-           << o.min.x() + levels.hi[l][0] * hx << "] x [" << o.min.y() + levels.lo[l][1] * hy
-           << ", " << o.min.y() + levels.hi[l][1] * hy << "] x ["
-           << o.min.z() + levels.lo[l][2] * hz << ", " << o.min.z() + levels.hi[l][2] * hz << "]";
+    if (l == 0)
+      continue;
+    const Vec3 h = step * static_cast<Real>(scale >> l);
+    for (const Range& r : levels.boxes[l]) {
+      note << " in [" << o.min.x() + r.lo[0] * h.x() << ", " << o.min.x() + r.hi[0] * h.x()
+           << "] x [" << o.min.y() + r.lo[1] * h.y() << ", " << o.min.y() + r.hi[1] * h.y()
+           << "] x [" << o.min.z() + r.lo[2] * h.z() << ", " << o.min.z() + r.hi[2] * h.z() << "]";
     }
   }
   grid.notes.push_back(note.str());

@@ -16,9 +16,12 @@
 
 namespace oversea {
 
-/// One refinement box: the region to refine [m], in the box's own frame.
+/// One refinement box: the region to refine [m], in the box's own frame,
+/// and its level (cells 2^level times finer than level 0). Level 0 for
+/// every box makes them a chain, each one level finer than the one before.
 struct RefinementBox {
   Vec3 min = Vec3::Zero(), max = Vec3::Zero();
+  int level = 0;
 };
 
 /// Options of make_refined_box.
@@ -26,14 +29,16 @@ struct RefinedBoxOptions {
   Vec3 min = Vec3::Zero(), max = Vec3::Ones();
   /// Level-0 cells per direction (uniform spacing in each).
   Index nx = 10, ny = 10, nz = 10;
-  /// Nested boxes, coarsest first: box l is refined to level l + 1 and must
-  /// lie inside box l − 1.
+  /// The boxes: each must lie inside a box one level coarser (or the box
+  /// itself, for level 1); boxes of one level may overlap. Without levels,
+  /// box l is level l + 1, inside box l − 1.
   std::vector<RefinementBox> boxes;
 };
 
 /// Builds the grid, patches x_min … z_max as a cartesian-box's. Throws
-/// InputError naming the box (from 1) and the side, for a box outside its
-/// parent or too close to the parent's edge.
+/// InputError naming the box (from 1), its level and its snapped extent, for
+/// a box outside every coarser box or too close to their sides, or a level
+/// with no box.
 GeneratedGrid make_refined_box(const RefinedBoxOptions& options, const std::string& grid_name);
 
 }  // namespace oversea

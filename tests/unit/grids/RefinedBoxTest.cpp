@@ -55,15 +55,48 @@ TEST(RefinedBox, LevelsFillTheBoxFaceToFace) {
 TEST(RefinedBox, NestingRulesNameTheBox) {
   RefinedBoxOptions o = two_levels();
   o.boxes[1].max.x() = 5.9;  // within one level-1 cell of box 1's side at 6
-  test::expect_input_error(
-      [&] { make_refined_box(o, "background"); },
-      {"grid 'background'", "refinement box 2", "x from", "clear of its sides"});
+  test::expect_input_error([&] { make_refined_box(o, "background"); },
+                           {"grid 'background'", "refinement box 2 (level 2, x 3 to 6",
+                            "inside one level-1 box", "clear of its sides"});
   o = two_levels();
   o.boxes[0].max.y() = 4.5;  // outside the domain
   test::expect_input_error([&] { make_refined_box(o, "background"); }, {"refinement box 1", "y"});
   o = two_levels();
   o.boxes[1].min.y() = 0.2;  // off y = 0 now, but still fine: box 1 touches it
   EXPECT_NO_THROW(make_refined_box(o, "background"));
+}
+
+TEST(RefinedBox, SeveralBoxesOnOneLevel) {
+  // Two level-2 boxes inside one level-1 box, one of them overlapping a
+  // third that reaches past it: cells are made once, the levels still meet
+  // at 2:1, and the box is filled.
+  RefinedBoxOptions o;
+  o.min = Vec3(0, 0, 0);
+  o.max = Vec3(8, 4, 4);
+  o.nx = 8, o.ny = 4, o.nz = 4;
+  o.boxes = {{Vec3(1, 1, 1), Vec3(7, 3, 3), 1},
+             {Vec3(1.5, 1.5, 1.5), Vec3(3, 2.5, 2.5), 2},
+             {Vec3(5, 1.5, 1.5), Vec3(6.5, 2.5, 2.5), 2},
+             {Vec3(5.5, 1.5, 1.5), Vec3(6.5, 2.0, 2.0), 2}};
+  const GeneratedGrid g = make_refined_box(o, "background");
+  const MeshGeometry geo = test::expect_valid_cells(g.topology);
+  EXPECT_NEAR(test::total_volume(geo), 128, 1e-12);
+  const MeshTopology& t = g.topology;
+  for (Index f = 0; f < t.n_internal_faces(); ++f) {
+    const Real ratio = geo.cell_volume[t.owner[f]] / geo.cell_volume[t.neighbour[f]];
+    EXPECT_TRUE(std::abs(ratio - 1) < 1e-9 || std::abs(ratio - 8) < 1e-9 ||
+                std::abs(ratio - 0.125) < 1e-9)
+        << "face " << f << ": volume ratio " << ratio;
+  }
+  // Level 2 cells (0.25 m): 6 x 4 x 4 in each of the two disjoint boxes.
+  Index finest = 0;
+  for (Real v : geo.cell_volume)
+    finest += std::abs(v - 0.25 * 0.25 * 0.25) < 1e-12;
+  EXPECT_EQ(finest, 2 * 6 * 4 * 4);
+  // A level with no box is named.
+  o.boxes = {{Vec3(1, 1, 1), Vec3(7, 3, 3), 1}, {Vec3(2, 1.5, 1.5), Vec3(3, 2.5, 2.5), 3}};
+  test::expect_input_error([&] { make_refined_box(o, "background"); },
+                           {"no refinement box at level 2"});
 }
 
 }  // namespace

@@ -1,0 +1,160 @@
+# The fully appended DARPA SUBOFF (AFF-8: bare hull, fairwater sail and four
+# stern appendages) at model scale, from the equations of Groves, Huang &
+# Chang (1989), DTRC/SHD-1298-01, as shared/reference/suboff_hull.json gives
+# them, assembled over a refined background. Hull frame: x from the nose aft
+# (m), the sail on top (-z, z down).
+#   Sail: its own section (forebody, parallel middle, afterbody; t/c 0.181),
+#   chord 0.368 m from x = 0.924 m, the uniform profile up to 0.4596 m from
+#   the axis (the report's 1.507813 ft), then a cap 0.0167 m high (half the
+#   largest half-thickness; the report's cap is ellipsoidal with a height
+#   following the local thickness) to the apex at 0.4763 m (1.5625 ft).
+#   Root plane 0.2 m from the axis, inside the bow, which cuts the rest.
+#   Stern appendages at 0, 90, 180 and 270 deg: SUBOFF's section, chord
+#   c(y) = 0.88859 - 0.466308 y ft (y from the axis; linear in span, as the
+#   taper is), trailing edge straight at x = 4.007 m (taper_axis 1), tips on
+#   the 0.254 m radius. Root planes 0.061 m (0.2 ft) from the axis.
+# The trailing edges are rounded to 0.002 c, which moves them 0.65 % of the
+# chord forward; the leading edges are placed so the fins' rounded edges
+# end at 4.007 m. For meshing: the first cells are not sized for a run.
+#
+# Not yet clean: the hull-appendage junctions leave 798 orphans (hull 142
+# beside the sail's and the fins' roots, sail 296 within 3 cm of the hull,
+# 90 per fin). There the appendage grids' receptors fall in hull cells that
+# straddle the appendage's wall (their centres inside it, so holes), and
+# the hull's beside the roots in appendage cells cut by the hull. Finer hull
+# cells around the circumference trade sail orphans for hull ones (n_around
+# 160: 566 in all); thicker overlaps, fewer fringe layers and coarser walls
+# do not clear them. Collar grids at the junctions are the cure (next).
+# The STR-like configurations (cases/interaction/) have none, their hull
+# cells being fine against the sail's 2.4 m thickness.
+# summary.json: cells_total, orphans_total, assembly_time_s.
+name: suboff-appended
+description: DARPA SUBOFF AFF-8 (hull, sail, four stern appendages), model scale, assembled
+assembly:
+  max_orphans: 1000
+grids:
+  - name: background
+    generator:
+      type: refined-box
+      min: [-2.0, -2.0, -2.0]
+      max: [10.0, 2.0, 2.0]
+      cells: [48, 16, 16]
+      # 0.25 m cells, halved four times to 1.6 cm about the sail and the
+      # stern appendages (two boxes on the finest level).
+      boxes:
+        - {min: [-0.6, -0.6, -0.8], max: [5.2, 0.6, 0.6], level: 1}
+        - {min: [-0.3, -0.45, -0.65], max: [4.8, 0.45, 0.45], level: 2}
+        - {min: [-0.1, -0.36, -0.58], max: [4.6, 0.36, 0.36], level: 3}
+        - {min: [0.8, -0.12, -0.54], max: [1.42, 0.12, -0.16], level: 4}
+        - {min: [3.62, -0.31, -0.31], max: [4.25, 0.31, 0.31], level: 4}
+    patches:
+      x_min: {type: inlet}
+      x_max: {type: outlet}
+  - name: hull
+    body: suboff
+    generator:
+      type: body-of-revolution
+      profile: {type: suboff, scale: 1.0}
+      n_axial: 128
+      n_around: 48
+      end_spacing: 0.004
+      outer_distance: 0.12
+      first_cell_height: 0.002
+      growth_ratio: 1.2
+      normal_smoothing: 0.5
+    patches:
+      outer: {type: overset}
+  - name: sail
+    body: suboff
+    generator:
+      type: naca-appendage
+      section:
+        profile: suboff-sail
+        chord: 0.368
+        span: 0.27625
+        tip_cap: 0.01667
+        root_depth: 0.02
+      n_span: 32
+      n_around: 48
+      outer_distance: 0.05
+      first_cell_height: 0.001
+      growth_ratio: 1.2
+    transform: {roll_deg: 180, translation: [0.924, 0.0, -0.2]}
+    patches:
+      outer: {type: overset}
+  - name: rudder-upper
+    body: suboff
+    generator:
+      type: naca-appendage
+      section:
+        profile: suboff-fin
+        chord: 0.24241
+        span: 0.19304
+        taper: 0.62868
+        taper_axis: 1.0
+        root_depth: 0.01
+      n_span: 24
+      n_around: 32
+      outer_distance: 0.05
+      first_cell_height: 0.0008
+      growth_ratio: 1.2
+    transform: {roll_deg: 180, translation: [3.76618, 0.0, -0.06096]}
+    patches:
+      outer: {type: overset}
+  - name: rudder-lower
+    body: suboff
+    generator:
+      type: naca-appendage
+      section:
+        profile: suboff-fin
+        chord: 0.24241
+        span: 0.19304
+        taper: 0.62868
+        taper_axis: 1.0
+        root_depth: 0.01
+      n_span: 24
+      n_around: 32
+      outer_distance: 0.05
+      first_cell_height: 0.0008
+      growth_ratio: 1.2
+    transform: {translation: [3.76618, 0.0, 0.06096]}
+    patches:
+      outer: {type: overset}
+  - name: stern-plane-starboard
+    body: suboff
+    generator:
+      type: naca-appendage
+      section:
+        profile: suboff-fin
+        chord: 0.24241
+        span: 0.19304
+        taper: 0.62868
+        taper_axis: 1.0
+        root_depth: 0.01
+      n_span: 24
+      n_around: 32
+      outer_distance: 0.05
+      first_cell_height: 0.0008
+      growth_ratio: 1.2
+    transform: {roll_deg: -90, translation: [3.76618, 0.06096, 0.0]}
+    patches:
+      outer: {type: overset}
+  - name: stern-plane-port
+    body: suboff
+    generator:
+      type: naca-appendage
+      section:
+        profile: suboff-fin
+        chord: 0.24241
+        span: 0.19304
+        taper: 0.62868
+        taper_axis: 1.0
+        root_depth: 0.01
+      n_span: 24
+      n_around: 32
+      outer_distance: 0.05
+      first_cell_height: 0.0008
+      growth_ratio: 1.2
+    transform: {roll_deg: 90, translation: [3.76618, -0.06096, 0.0]}
+    patches:
+      outer: {type: overset}
