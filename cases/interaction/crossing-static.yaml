@@ -8,6 +8,8 @@
 # down); a refined-box background whose finest level (2.5 m) surrounds the
 # submarine, the tanker in a 5 m level. All four tail fins. The grids are
 # those of overtaking-static.yaml, whole instead of halved.
+# The caveat of overtaking-static.yaml holds: the tanker's grid overlaps
+# the sail-hull junction, whose orphans it serves.
 # summary.json: cells_total, orphans_total, assembly_time_s, clearance_m.
 name: crossing-static
 description: STR-like submarine 9 m under a 300 m tanker's keel, perpendicular headings, assembled
