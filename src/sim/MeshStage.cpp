@@ -65,6 +65,13 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
                std::to_string(grid.topology.patches[p].n_faces) + " faces, type " +
                grid.patches[p].type);
     }
+    if (grid.body_surface) {
+      const Vec3 centre = grid.transform.apply_to_point(grid.body_surface->enclosed_centroid());
+      log.info("  body surface: volume " + format("%.6g", grid.body_surface->enclosed_volume()) +
+               " m^3, area " + format("%.6g", grid.body_surface->area()) +
+               " m^2 (the closed surface), centre of volume (" + format("%.6g", centre.x()) + ", " +
+               format("%.6g", centre.y()) + ", " + format("%.6g", centre.z()) + ") m");
+    }
     log.info("  volume " + format("%.6g", s.total_volume) + " m^3, cell volume " +
              format("%.3g", s.min_volume) + " .. " + format("%.3g", s.max_volume) + " m^3");
     log.info("  non-orthogonality max " + format("%.2f", s.max_non_orthogonality_deg) +
@@ -103,6 +110,13 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
       b["volume"] = grid.body_surface->enclosed_volume();
       b["area"] = grid.body_surface->area();
       b["closed"] = grid.body_surface->is_closed_and_oriented();
+      // The centroid of the enclosed volume, the centre of buoyancy of a
+      // submerged body, in the inertial frame.
+      const Vec3 centre = grid.transform.apply_to_point(grid.body_surface->enclosed_centroid());
+      Json c = Json::array();
+      for (int d = 0; d < 3; ++d)
+        c.push_back(centre[d]);
+      b["centre_of_volume"] = c;
       j["body_surface"] = b;
     }
     Json notes = Json::array();

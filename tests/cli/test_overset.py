@@ -87,6 +87,13 @@ class OversetTest(unittest.TestCase):
             iblank = cell_array(out / "vtk/background.vtu", "iblank")
             self.assertIn(0.0, iblank.tolist())
             self.assertIn("clearance tanker to submarine:", r.stdout + r.stderr)
+            # The tanker's centre of buoyancy, 143.8 m aft of its bow and
+            # 8.59 m deep (its form's), where the case places it.
+            tanker = next(g for g in summary["grids"] if g["name"] == "tanker")
+            cb = tanker["body_surface"]["centre_of_volume"]
+            if case == "overtaking-static":
+                self.assertAlmostEqual(cb[0], 150.0 - 143.81, delta=0.05)
+            self.assertAlmostEqual(cb[2], 8.59, delta=0.02)
 
     def test_body_key_needs_a_grid_that_wraps_a_body(self):
         r = run("check", SOURCE / "cases/interaction/overtaking-static.yaml",
