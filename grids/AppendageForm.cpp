@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
-#include "grids/NacaSection.hpp"
+#include "grids/GaussLegendre.hpp"
 
 namespace oversea {
 namespace {
@@ -204,30 +204,31 @@ AppendageForm::RingPoint AppendageForm::ring_point(Real r) const {
   const Real low = static_cast<Real>(m_thickest), high = n - low;
   r -= ring_length() * std::floor(r / ring_length());
   if (r <= low)
-    return {r, -1.0, false};
+    return {r, -1.0};
   if (r < low + 1)
-    return {low, -1.0 + 2 * (r - low), true};
+    return {low, -1.0 + 2 * (r - low)};
   if (r <= high + 1)
-    return {r - 1, 1.0, false};
+    return {r - 1, 1.0};
   if (r < high + 2)
-    return {high, 1.0 - 2 * (r - high - 1), true};
-  return {r - 2, -1.0, false};
+    return {high, 1.0 - 2 * (r - high - 1)};
+  return {r - 2, -1.0};
+}
+
+AppendageForm::Between AppendageForm::between(Real q) const {
+  const Index n = samples();
+  const Real wrapped = q - n * std::floor(q / n);
+  const Index i = std::min(static_cast<Index>(wrapped), n - 1);
+  return {static_cast<std::size_t>(i), static_cast<std::size_t>((i + 1) % n), wrapped - i};
 }
 
 Eigen::Vector2d AppendageForm::outline_point(Real q) const {
-  const Index n = samples();
-  const Real wrapped = q - n * std::floor(q / n);
-  const Index i = std::min(static_cast<Index>(wrapped), n - 1);
-  const Real w = wrapped - i;
-  return (1 - w) * m_points[i] + w * m_points[(i + 1) % n];
+  const Between b = between(q);
+  return (1 - b.w) * m_points[b.i] + b.w * m_points[b.next];
 }
 
 Eigen::Vector2d AppendageForm::outline_normal(Real q) const {
-  const Index n = samples();
-  const Real wrapped = q - n * std::floor(q / n);
-  const Index i = std::min(static_cast<Index>(wrapped), n - 1);
-  const Real w = wrapped - i;
-  return ((1 - w) * m_normals[i] + w * m_normals[(i + 1) % n]).normalized();
+  const Between b = between(q);
+  return ((1 - b.w) * m_normals[b.i] + b.w * m_normals[b.next]).normalized();
 }
 
 Vec3 AppendageForm::point(Real z, Real r) const {
@@ -265,24 +266,15 @@ Real AppendageForm::volume() const {
   // flat ℓ is ℓ times the outline's width W). The caps with s = 1 − w²
   // (σ = w√(2 − w²), smooth in w) by 8-point Gauss–Legendre, the rest in
   // closed form.
-  static constexpr std::array<Real, 4> node = {0.1834346424956498, 0.5255324099163290,
-                                               0.7966664774136267, 0.9602898564975363};
-  static constexpr std::array<Real, 4> weight = {0.3626837833783620, 0.3137066458778873,
-                                                 0.2223810344533745, 0.1012285362903763};
   auto area = [&](Real z) {
     const Real sigma = cap_blend(z), lambda = taper(z);
     return lambda * lambda *
            (sigma * sigma * m_area + sigma * (1 - sigma) * 2 * half_flat(z) * m_width);
   };
   auto cap = [&](Real start, Real height, Real direction) {
-    Real sum = 0;
-    for (int q = 0; q < 4; ++q) {
-      for (Real side : {-1.0, 1.0}) {
-        const Real w = 0.5 + 0.5 * side * node[q];
-        sum += 0.5 * weight[q] * area(start + direction * height * (1 - w * w)) * 2 * w * height;
-      }
-    }
-    return sum;
+    return gauss_legendre_8(
+        [&](Real w) { return area(start + direction * height * (1 - w * w)) * 2 * w * height; },
+        0.0, 1.0);
   };
   const Real taper_at_cap = taper(m_z_cap);
   const Real integral = cap(-m_o.root_depth, m_root_cap, -1.0) + m_o.root_depth * m_area +

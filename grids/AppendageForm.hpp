@@ -110,14 +110,19 @@ class AppendageForm {
   std::string describe() const;
 
  private:
-  // Where a ring position lies: the outline position, and the flat's
-  // chordwise point l (unit chord) it is combined with.
+  // Where a ring position lies: the outline position, and the point of the
+  // flat it is combined with.
   struct RingPoint {
     Real q;  // outline position
-    Real l;  // chordwise point of the segment L
-    bool on_flat;
+    Real l;  // the segment L's point, −1 at its leading end to +1 at its trailing
   };
   RingPoint ring_point(Real r) const;
+  // The outline samples either side of position q, and the weight of the next.
+  struct Between {
+    std::size_t i, next;
+    Real w;
+  };
+  Between between(Real q) const;
   // The cap blend's slope dσ/dz and the taper's dλ/dz [1/m].
   Real cap_blend_slope(Real z) const;
   Real taper_slope(Real z) const;

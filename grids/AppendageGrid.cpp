@@ -16,7 +16,6 @@ namespace oversea {
 namespace {
 
 constexpr Real pi = std::numbers::pi;
-constexpr int k_span_samples = 8192;
 
 void validate(const AppendageGridOptions& o, const std::string& where) {
   std::ostringstream m;
@@ -38,29 +37,16 @@ void validate(const AppendageGridOptions& o, const std::string& where) {
 }
 
 // Stations from root end to tip: length blended with the turning of the
-// section's extent along and across the chord (π each over the caps).
+// section's extent along and across the chord (π each over the caps), their
+// slopes by central differences.
 std::vector<Real> stations(const AppendageForm& form, Index n_span, Real weight) {
   const Real z0 = form.z_root_end(), height = form.z_tip_end() - z0;
-  std::vector<Real> z(k_span_samples + 1), m(k_span_samples + 1);
   const Real h = 1e-6 * height;
-  for (int q = 0; q <= k_span_samples; ++q) {
-    z[q] = z0 + height * end_graded(static_cast<Real>(q) / k_span_samples, 2.0);
-    Real turned = 0;
-    if (q == k_span_samples) {
-      turned = 2 * pi;
-    } else if (q > 0) {
-      const Real lo = std::max(z[q] - h, z0), hi = std::min(z[q] + h, z0 + height);
-      const Real length_slope =
-          0.5 * (form.section_length(hi) - form.section_length(lo)) / (hi - lo);
-      const Real thickness_slope =
-          0.5 * (form.section_thickness(hi) - form.section_thickness(lo)) / (hi - lo);
-      turned = (pi - std::atan2(1.0, -length_slope)) + (pi - std::atan2(1.0, -thickness_slope));
-    }
-    m[q] = weight * turned / (2 * pi) + (1 - weight) * (z[q] - z0) / height;
-    if (q > 0)
-      m[q] = std::max(m[q], m[q - 1]);
-  }
-  return equal_measure(z, m, n_span);
+  return stations_by_turning(z0, height, n_span, weight, 2.0, [&](Real z) {
+    const Real lo = std::max(z - h, z0), hi = std::min(z + h, z0 + height);
+    return std::pair{0.5 * (form.section_length(hi) - form.section_length(lo)) / (hi - lo),
+                     0.5 * (form.section_thickness(hi) - form.section_thickness(lo)) / (hi - lo)};
+  });
 }
 
 // Ring positions of one section at fixed chordwise fractions ξ_k (cosine

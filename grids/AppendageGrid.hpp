@@ -13,7 +13,7 @@
 #include "core/Types.hpp"
 #include "grids/AppendageForm.hpp"
 #include "grids/GeneratedGrid.hpp"
-#include "grids/ShipHullGrid.hpp"
+#include "grids/HullSides.hpp"
 
 namespace oversea {
 

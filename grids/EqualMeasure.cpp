@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace oversea {
@@ -43,6 +44,28 @@ std::vector<Real> equal_measure(const std::vector<Real>& tau, const std::vector<
   for (Index k = 0; k <= n; ++k)
     targets[k] = static_cast<Real>(k) / static_cast<Real>(n);
   return invert_measure(tau, m, targets);
+}
+
+std::vector<Real> stations_by_turning(Real start, Real length, Index n, Real weight, Real grading,
+                                      const std::function<std::pair<Real, Real>(Real)>& slopes) {
+  constexpr Real pi = std::numbers::pi;
+  constexpr int samples = 8192;
+  std::vector<Real> x(samples + 1), m(samples + 1);
+  for (int q = 0; q <= samples; ++q) {
+    x[q] = start + length * end_graded(static_cast<Real>(q) / samples, grading);
+    Real turned = 0;
+    if (q == samples) {
+      turned = 2 * pi;
+    } else if (q > 0) {
+      const auto [first, second] = slopes(x[q]);
+      // The normal angle atan2(1, −f') runs from π (slope +∞) to 0 (−∞).
+      turned = (pi - std::atan2(1.0, -first)) + (pi - std::atan2(1.0, -second));
+    }
+    m[q] = weight * turned / (2 * pi) + (1 - weight) * (x[q] - start) / length;
+    if (q > 0)
+      m[q] = std::max(m[q], m[q - 1]);  // round-off in the angles
+  }
+  return equal_measure(x, m, n);
 }
 
 }  // namespace oversea

@@ -3,6 +3,8 @@
 // appendage generators blend arc length with the turning of the wall normal,
 // so that cells gather where the offset layers fan out (bilges, ends, edges).
 
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "core/Types.hpp"
@@ -23,5 +25,14 @@ std::vector<Real> invert_measure(const std::vector<Real>& tau, const std::vector
 
 /// invert_measure at the n + 1 targets k / n, k = 0 … n.
 std::vector<Real> equal_measure(const std::vector<Real>& tau, const std::vector<Real>& m, Index n);
+
+/// Stations x_0 … x_n along [start, start + length], spaced by a blend of
+/// length (share 1 − weight) and of the turning of two profile curves of a
+/// body that closes at both ends (share weight): each curve's outward normal
+/// (−f', 1) turns by π from one end to the other, `slopes(x)` giving
+/// (f1'(x), f2'(x)) strictly inside. Samples are graded toward both ends by
+/// `grading` (end_graded), where the slopes are singular.
+std::vector<Real> stations_by_turning(Real start, Real length, Index n, Real weight, Real grading,
+                                      const std::function<std::pair<Real, Real>(Real)>& slopes);
 
 }  // namespace oversea

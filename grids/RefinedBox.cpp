@@ -126,6 +126,24 @@ Levels snap_boxes(const RefinedBoxOptions& o, const std::string& where) {
   return levels;
 }
 
+// Calls f(level, cell) for every leaf: every cell of every level that no
+// finer box refines, level by level, k outermost.
+template <class F>
+void for_each_leaf(const Levels& levels, F&& f) {
+  for (int l = 0; l <= levels.finest(); ++l) {
+    const Range& bound = levels.bounds[l];
+    for (std::int64_t k = bound.lo[2]; k < bound.hi[2]; ++k) {
+      for (std::int64_t j = bound.lo[1]; j < bound.hi[1]; ++j) {
+        for (std::int64_t i = bound.lo[0]; i < bound.hi[0]; ++i) {
+          const Cell c = {i, j, k};
+          if (levels.exists(l, c) && !levels.refined(l, c))
+            f(l, c);
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& grid_name) {
@@ -156,21 +174,12 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
   // those on their edges so that its faces close up point to point (VTK and
   // ParaView want watertight polyhedra).
   std::unordered_set<std::uint64_t> corners;
-  for (int l = 0; l <= finest; ++l) {
+  for_each_leaf(levels, [&](int l, const Cell& c) {
     const std::int64_t size = scale >> l;
-    const Range& bound = levels.bounds[l];
-    for (std::int64_t k = bound.lo[2]; k < bound.hi[2]; ++k) {
-      for (std::int64_t j = bound.lo[1]; j < bound.hi[1]; ++j) {
-        for (std::int64_t i = bound.lo[0]; i < bound.hi[0]; ++i) {
-          if (!levels.exists(l, {i, j, k}) || levels.refined(l, {i, j, k}))
-            continue;
-          for (int q = 0; q < 8; ++q)
-            corners.insert(
-                key_of((i + (q & 1)) * size, (j + ((q >> 1) & 1)) * size, (k + (q >> 2)) * size));
-        }
-      }
-    }
-  }
+    for (int q = 0; q < 8; ++q)
+      corners.insert(key_of((c[0] + (q & 1)) * size, (c[1] + ((q >> 1) & 1)) * size,
+                            (c[2] + (q >> 2)) * size));
+  });
   std::unordered_map<std::uint64_t, Index> point_index;
   auto lattice_point = [&](std::int64_t i, std::int64_t j, std::int64_t k) {
     const std::uint64_t key = key_of(i, j, k);
@@ -210,61 +219,51 @@ GeneratedGrid make_refined_box(const RefinedBoxOptions& o, const std::string& gr
   };
 
   std::vector<Index> leaves(static_cast<std::size_t>(finest + 1), 0);
-  for (int l = 0; l <= finest; ++l) {
+  for_each_leaf(levels, [&](int l, const Cell& c) {
     const std::int64_t size = scale >> l;  // this level's cell, in lattice units
-    const Range& bound = levels.bounds[l];
-    for (std::int64_t k = bound.lo[2]; k < bound.hi[2]; ++k) {
-      for (std::int64_t j = bound.lo[1]; j < bound.hi[1]; ++j) {
-        for (std::int64_t i = bound.lo[0]; i < bound.hi[0]; ++i) {
-          const Cell c = {i, j, k};
-          if (!levels.exists(l, c) || levels.refined(l, c))
-            continue;
-          ++leaves[l];
-          const Cell corner = {i * size, j * size, k * size};
-          std::vector<std::vector<Index>> faces;
-          bool split = false;
-          for (int d = 0; d < 3; ++d) {
-            for (int side = 0; side < 2; ++side) {
-              Cell neighbour = c;
-              neighbour[d] += side == 0 ? -1 : 1;
-              Cell face_corner = corner;
-              face_corner[d] += side * size;
-              const bool outside = neighbour[d] < 0 || neighbour[d] >= (n[d] << l);
-              if (!outside && levels.exists(l, neighbour) && levels.refined(l, neighbour)) {
-                split = true;  // four faces of the finer cells
-                const int a = (d + 1) % 3, b = (d + 2) % 3;
-                for (int da = 0; da < 2; ++da) {
-                  for (int db = 0; db < 2; ++db) {
-                    Cell q = face_corner;
-                    q[a] += da * size / 2;
-                    q[b] += db * size / 2;
-                    faces.push_back(square(q, d, size / 2));
-                  }
-                }
-              } else {
-                faces.push_back(square(face_corner, d, size));
-                split = split || faces.back().size() > 4;
-                if (outside)
-                  builder.add_boundary_face(faces.back(), k_side_patch[2 * d + side]);
-              }
+    ++leaves[l];
+    const Cell corner = {c[0] * size, c[1] * size, c[2] * size};
+    std::vector<std::vector<Index>> faces;
+    bool split = false;
+    for (int d = 0; d < 3; ++d) {
+      for (int side = 0; side < 2; ++side) {
+        Cell neighbour = c;
+        neighbour[d] += side == 0 ? -1 : 1;
+        Cell face_corner = corner;
+        face_corner[d] += side * size;
+        const bool outside = neighbour[d] < 0 || neighbour[d] >= (n[d] << l);
+        if (!outside && levels.exists(l, neighbour) && levels.refined(l, neighbour)) {
+          split = true;  // four faces of the finer cells
+          const int a = (d + 1) % 3, b = (d + 2) % 3;
+          for (int da = 0; da < 2; ++da) {
+            for (int db = 0; db < 2; ++db) {
+              Cell q = face_corner;
+              q[a] += da * size / 2;
+              q[b] += db * size / 2;
+              faces.push_back(square(q, d, size / 2));
             }
           }
-          if (!split) {
-            std::array<Index, 8> v{};
-            for (int q = 0; q < 8; ++q) {
-              const std::int64_t dx = (q == 1 || q == 2 || q == 5 || q == 6) ? size : 0;
-              const std::int64_t dy = (q == 2 || q == 3 || q == 6 || q == 7) ? size : 0;
-              const std::int64_t dz = q >= 4 ? size : 0;
-              v[q] = lattice_point(corner[0] + dx, corner[1] + dy, corner[2] + dz);
-            }
-            builder.add_cell(CellShape::hexahedron, v);
-          } else {
-            builder.add_polyhedron(faces);
-          }
+        } else {
+          faces.push_back(square(face_corner, d, size));
+          split = split || faces.back().size() > 4;
+          if (outside)
+            builder.add_boundary_face(faces.back(), k_side_patch[2 * d + side]);
         }
       }
     }
-  }
+    if (!split) {
+      std::array<Index, 8> v{};
+      for (int q = 0; q < 8; ++q) {
+        const std::int64_t dx = (q == 1 || q == 2 || q == 5 || q == 6) ? size : 0;
+        const std::int64_t dy = (q == 2 || q == 3 || q == 6 || q == 7) ? size : 0;
+        const std::int64_t dz = q >= 4 ? size : 0;
+        v[q] = lattice_point(corner[0] + dx, corner[1] + dy, corner[2] + dz);
+      }
+      builder.add_cell(CellShape::hexahedron, v);
+    } else {
+      builder.add_polyhedron(faces);
+    }
+  });
   GeneratedGrid grid;
   grid.topology = builder.build(grid_name);
   std::ostringstream note;

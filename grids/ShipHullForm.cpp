@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/Error.hpp"
+#include "grids/GaussLegendre.hpp"
 
 namespace oversea {
 namespace {
@@ -15,21 +16,15 @@ namespace {
 // panels (exact to round-off for the exponents the form allows).
 template <class F>
 Real integrate_to_pole(F&& f) {
-  static constexpr std::array<Real, 4> node = {0.1834346424956498, 0.5255324099163290,
-                                               0.7966664774136267, 0.9602898564975363};
-  static constexpr std::array<Real, 4> weight = {0.3626837833783620, 0.3137066458778873,
-                                                 0.2223810344533745, 0.1012285362903763};
   constexpr int panels = 64;
   Real sum = 0;
   for (int k = 0; k < panels; ++k) {
-    const Real mid = (k + 0.5) / panels, half = 0.5 / panels;
-    for (int q = 0; q < 4; ++q) {
-      for (Real side : {-1.0, 1.0}) {
-        const Real t = mid + side * half * node[q];
-        const Real s = 1 - t;
-        sum += weight[q] * half * f(1 - s * s * s * s) * 4 * s * s * s;
-      }
-    }
+    sum += gauss_legendre_8(
+        [&](Real t) {
+          const Real s = 1 - t;
+          return f(1 - s * s * s * s) * 4 * s * s * s;
+        },
+        static_cast<Real>(k) / panels, static_cast<Real>(k + 1) / panels);
   }
   return sum;
 }

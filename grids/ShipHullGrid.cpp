@@ -36,31 +36,12 @@ void validate(const ShipHullGridOptions& o, const std::string& where) {
   throw InputError(where + m.str());
 }
 
-// Normal angle of a curve (s, f(s)) with outward normal (−f', 1): π where the
-// slope is +∞, π/2 where it is flat, 0 where it is −∞.
-Real normal_angle(Real slope) {
-  return std::atan2(1.0, -slope);
-}
-
 // Stations x_i from bow to stern, spaced by a blend of length and of the
 // turning of the waterline in plan and of the keel in profile.
 std::vector<Real> stations(const ShipHullForm& form, Index n_axial, Real weight, Real grading) {
-  const Real length = form.length();
-  std::vector<Real> x(k_samples + 1), m(k_samples + 1);
-  for (int q = 0; q <= k_samples; ++q) {
-    x[q] = length * end_graded(static_cast<Real>(q) / k_samples, grading);
-    Real turned = 0;
-    if (q == k_samples) {
-      turned = 2 * pi;
-    } else if (q > 0) {
-      turned = (pi - normal_angle(form.half_breadth_slope(x[q]))) +
-               (pi - normal_angle(form.depth_slope(x[q])));
-    }
-    m[q] = weight * turned / (2 * pi) + (1 - weight) * x[q] / length;
-  }
-  for (int q = 1; q <= k_samples; ++q)
-    m[q] = std::max(m[q], m[q - 1]);  // round-off in the angles
-  return equal_measure(x, m, n_axial);
+  return stations_by_turning(0.0, form.length(), n_axial, weight, grading, [&](Real x) {
+    return std::pair{form.half_breadth_slope(x), form.depth_slope(x)};
+  });
 }
 
 // Section angles θ_k ∈ [0, π] at station x, k = 0 … n_whole, spaced by a

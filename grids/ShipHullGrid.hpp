@@ -13,15 +13,10 @@
 
 #include "core/Types.hpp"
 #include "grids/GeneratedGrid.hpp"
+#include "grids/HullSides.hpp"
 #include "grids/ShipHullForm.hpp"
 
 namespace oversea {
-
-/// The part of the section the grid covers.
-enum class HullSides { both, y_positive, y_negative };
-
-/// Case-file name of a side: "both", "y-positive", "y-negative".
-std::string to_string(HullSides sides);
 
 /// Options of make_ship_hull_grid. Lengths in metres.
 struct ShipHullGridOptions {

@@ -65,8 +65,12 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
                std::to_string(grid.topology.patches[p].n_faces) + " faces, type " +
                grid.patches[p].type);
     }
+    // The centroid of the enclosed volume, the centre of buoyancy of a
+    // submerged body, in the inertial frame.
+    const Vec3 centre = grid.body_surface
+                            ? grid.transform.apply_to_point(grid.body_surface->enclosed_centroid())
+                            : Vec3::Zero();
     if (grid.body_surface) {
-      const Vec3 centre = grid.transform.apply_to_point(grid.body_surface->enclosed_centroid());
       log.info("  body surface: volume " + format("%.6g", grid.body_surface->enclosed_volume()) +
                " m^3, area " + format("%.6g", grid.body_surface->area()) +
                " m^2 (the closed surface), centre of volume (" + format("%.6g", centre.x()) + ", " +
@@ -110,9 +114,6 @@ Json mesh_grids(const std::vector<ComponentGrid>& grids, const OutputDirectory& 
       b["volume"] = grid.body_surface->enclosed_volume();
       b["area"] = grid.body_surface->area();
       b["closed"] = grid.body_surface->is_closed_and_oriented();
-      // The centroid of the enclosed volume, the centre of buoyancy of a
-      // submerged body, in the inertial frame.
-      const Vec3 centre = grid.transform.apply_to_point(grid.body_surface->enclosed_centroid());
       Json c = Json::array();
       for (int d = 0; d < 3; ++d)
         c.push_back(centre[d]);
