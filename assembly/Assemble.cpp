@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/Error.hpp"
@@ -344,18 +345,18 @@ class Assembler {
     }
   }
 
-  // Donor of receptor (g, c): its best candidate if that is a field cell,
-  // else the best field cell of any other grid, else a receptor (reported);
-  // invalid if there is none (an orphan).
-  CellRef choose_donor(int g, Index c, bool& receptor_donor) const {
-    receptor_donor = false;
+  // Containing cell of receptor (g, c) that its stencil is built on: its best
+  // candidate if that is a field cell, else the best field cell of any other
+  // grid (`direct`). Failing both, the cells (receptors or holes) of other
+  // grids containing its centre, best-ranked first, go to `others`: the
+  // field cells around one of them will make the stencil.
+  CellRef choose_donor(int g, Index c, std::vector<CellRef>& others) const {
+    others.clear();
     const GridWork& w = m_work[g];
     const CellRef first = w.best[c];
     if (first.valid() && m_work[first.grid].status[first.cell] == CellStatus::field)
       return first;
-    CellRef best_field, any_receptor;
-    if (first.valid() && m_work[first.grid].status[first.cell] == CellStatus::receptor)
-      any_receptor = first;
+    CellRef best_field;
     for (int h = 0; h < n_grids(); ++h) {
       const GridWork& o = m_work[h];
       if (h == g || !o.box.contains(w.centre[c]))
@@ -364,19 +365,77 @@ class Assembler {
       const Index d = o.locator->locate(o.inverse.apply_to_point(w.centre[c]), hint);
       if (d < 0)
         continue;
-      if (o.status[d] == CellStatus::field) {
-        if (!best_field.valid() ||
-            ranks_above(h, d, best_field.grid, static_cast<Index>(best_field.cell)))
-          best_field = CellRef{h, d};
-      } else if (o.status[d] == CellStatus::receptor && !any_receptor.valid()) {
-        any_receptor = CellRef{h, d};
+      if (o.status[d] != CellStatus::field) {
+        others.push_back(CellRef{h, d});
+      } else if (!best_field.valid() ||
+                 ranks_above(h, d, best_field.grid, static_cast<Index>(best_field.cell))) {
+        best_field = CellRef{h, d};
       }
     }
-    if (best_field.valid())
-      return best_field;
-    receptor_donor = any_receptor.valid();
-    return any_receptor;
+    std::sort(others.begin(), others.end(), [&](const CellRef& a, const CellRef& b) {
+      return ranks_above(a.grid, static_cast<Index>(a.cell), b.grid, static_cast<Index>(b.cell));
+    });
+    return best_field;
   }
+
+  // The first of `others` (receptor or hole cells containing receptor
+  // (g, c)'s centre) with field cells around it, which go to `cells`; invalid
+  // if none has. Next to a body hole, only a body-fitted grid (one with walls)
+  // may serve: where two such grids meet at a junction each resolves its own
+  // wall. A grid without walls resolves no wall there, and interpolating from
+  // it would hide that the body's surface is in no grid (an orphan says so).
+  CellRef indirect_donor(int g, Index c, const std::vector<CellRef>& others,
+                         std::vector<Index>& cells) const {
+    for (const CellRef& d : others) {
+      if (m_work[g].near_hole[c] && m_work[d.grid].grid->wall_patches.empty())
+        continue;
+      field_cells_around(d.grid, static_cast<Index>(d.cell), cells);
+      if (!cells.empty())
+        return d;
+    }
+    return CellRef{};
+  }
+
+  // Field cells around the non-field cell (h, d): those of the first face
+  // layer that has any (at most indirect_layers() out) and of the layer after
+  // it, so that the linear fit has points on more than one side. The walk
+  // crosses receptors (a fringe) and cells cut by a body (straddling a wall),
+  // never cells cut because a finer grid covers them: beyond those the field
+  // is far from the receptor, and the honest answer is an orphan. This is the
+  // stencil of a receptor whose containing cell is not a field cell. Using
+  // these instead of the receptor or hole itself keeps every receptor row's
+  // donors field cells, so receptor rows never chain into one another: chains
+  // can close into cycles whose blocks are singular (with hull, sail and
+  // background, the momentum ILU failed on them). Empty when no field cell
+  // is that close.
+  void field_cells_around(int h, Index d, std::vector<Index>& cells) const {
+    const GridWork& o = m_work[h];
+    cells.clear();
+    std::vector<Index> front{d}, next;
+    std::unordered_set<Index> seen{d};
+    int last = indirect_layers();
+    for (int layer = 1; layer <= last && !front.empty(); ++layer) {
+      next.clear();
+      for (Index c : front) {
+        for (Index nb : o.locator->neighbours(c)) {
+          if (!seen.insert(nb).second)
+            continue;
+          if (o.status[nb] == CellStatus::field)
+            cells.push_back(nb);
+          else if (o.status[nb] == CellStatus::receptor || o.body_hole[nb])
+            next.push_back(nb);
+        }
+      }
+      if (!cells.empty() && last > layer + 1)
+        last = layer + 1;
+      front.swap(next);
+    }
+  }
+
+  // The field begins fringe_layers + 1 layers from a hole, so a hole cell
+  // straddling a wall near a junction may first meet it one layer deeper.
+  // Farther field cells would not resolve the receptor's neighbourhood.
+  int indirect_layers() const { return m_options.fringe_layers + 2; }
 
   OversetConnectivity interpolate() {
     OversetConnectivity out;
@@ -386,6 +445,8 @@ class Assembler {
     out.statistics.resize(n_grids());
     std::vector<Vec3> stencil;
     std::vector<Real> weights;
+    std::vector<Index> around;
+    std::vector<CellRef> others;
     for (int g = 0; g < n_grids(); ++g) {
       GridWork& w = m_work[g];
       const Clock::time_point start = Clock::now();
@@ -396,8 +457,10 @@ class Assembler {
       for (Index c = 0; c < w.n_cells(); ++c) {
         if (w.status[c] != CellStatus::receptor)
           continue;
-        bool receptor_donor = false;
-        const CellRef donor = choose_donor(g, c, receptor_donor);
+        CellRef donor = choose_donor(g, c, others);
+        const bool direct = donor.valid();
+        if (!direct)
+          donor = indirect_donor(g, c, others, around);
         if (!donor.valid()) {
           w.status[c] = CellStatus::orphan;
           out.orphans.push_back({CellRef{g, c}, w.centre[c]});
@@ -407,23 +470,29 @@ class Assembler {
         const Index d = static_cast<Index>(donor.cell);
         const MeshGeometry& geo = *o.grid->geometry;
         const Index first = static_cast<Index>(out.donors.size());
-        stencil.assign(1, geo.cell_centre[d]);
-        out.donors.push_back(donor);
-        const std::size_t linear_size = [&] {
+        stencil.clear();
+        if (direct) {
+          stencil.push_back(geo.cell_centre[d]);
+          out.donors.push_back(donor);
           for (Index nb : o.locator->neighbours(d)) {
             if (o.status[nb] == CellStatus::field) {
               stencil.push_back(geo.cell_centre[nb]);
               out.donors.push_back(CellRef{donor.grid, nb});
             }
           }
-          return stencil.size();
-        }();
+        } else {
+          for (Index nb : around) {
+            stencil.push_back(geo.cell_centre[nb]);
+            out.donors.push_back(CellRef{donor.grid, nb});
+          }
+        }
+        const std::size_t linear_size = stencil.size();
         // Weights are invariant under rigid motion: compute them in the
         // donor grid's frame, where its centres already are.
         const Vec3 at = o.inverse.apply_to_point(w.centre[c]);
         InterpolationMethod method = InterpolationMethod::linear;
         bool quadratic = false;
-        if (m_options.interpolation_degree >= 2) {
+        if (m_options.interpolation_degree >= 2 && direct) {
           // The second layer: field neighbours of the first, each once.
           for (std::size_t k = 1; k < linear_size; ++k) {
             for (Index nb : o.locator->neighbours(static_cast<Index>(out.donors[first + k].cell))) {
@@ -455,9 +524,9 @@ class Assembler {
         out.donor_offsets.push_back(first + static_cast<Index>(stencil.size()));
         out.methods.push_back(method);
         out.receptor_index[g][c] = static_cast<Index>(out.receptors.size());
-        if (receptor_donor) {
-          out.receptor_donor_cases.push_back(static_cast<Index>(out.receptors.size()));
-          ++s.n_receptor_donor;
+        if (!direct) {
+          out.indirect_donor_cases.push_back(static_cast<Index>(out.receptors.size()));
+          ++s.n_indirect_donor;
         }
         if (method == InterpolationMethod::inverse_distance)
           ++s.n_inverse_distance;

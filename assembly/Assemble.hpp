@@ -25,9 +25,11 @@ namespace oversea {
 /// fringe_layers of a body hole, are receptors always. A receptor whose donor
 /// is not a field cell makes that donor field if it was only covered, or
 /// becomes field itself if the donor must stay a receptor; this repeats until
-/// every receptor's donor is a field cell, unless none exists (then a receptor
-/// donor is used and reported in receptor_donor_cases). A receptor with no
-/// donor at all is an orphan.
+/// every receptor's donor is a field cell, unless none exists: then the field
+/// cells within two face layers of the receptor or hole cell containing its
+/// centre are its donors (reported in indirect_donor_cases). Donors are always
+/// field cells, so receptor rows never chain. A receptor with neither is an
+/// orphan.
 ///
 /// `hints`, the previous update's connectivity of the same grids, seeds the
 /// donor search (ignored if its sizes do not match). Throws InputError naming

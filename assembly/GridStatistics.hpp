@@ -18,8 +18,9 @@ struct GridStatistics {
   Index n_orphan = 0;
   /// Receptors that fell back to inverse-distance weights.
   Index n_inverse_distance = 0;
-  /// Receptors whose donor cell is itself a receptor (no field donor existed).
-  Index n_receptor_donor = 0;
+  /// Receptors whose centre lies in no field cell of another grid, interpolated
+  /// from the field cells around the receptor or hole cell containing it.
+  Index n_indirect_donor = 0;
   /// Volume of this grid's non-hole cells whose centre lies in a non-hole cell
   /// of another grid: the region two grids both carry [m³].
   Real overlap_volume = 0;

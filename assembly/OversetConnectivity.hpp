@@ -28,15 +28,18 @@ struct OversetConnectivity {
   std::vector<std::vector<Index>> receptor_index;
   /// CSR over receptors: receptor i has donors [donor_offsets[i], donor_offsets[i+1]).
   std::vector<Index> donor_offsets{0};
-  /// Donor cells; entry donor_offsets[i] is the cell containing receptor i's
-  /// centre, the rest its face neighbours (all on one grid today).
+  /// Donor cells, all field cells of one grid. Entry donor_offsets[i] is the
+  /// cell containing receptor i's centre and the rest its field face
+  /// neighbours, except for indirect_donor_cases (see there).
   std::vector<CellRef> donors;
   /// Interpolation weights, aligned with `donors`; Σ = 1 per receptor.
   std::vector<Real> weights;
   /// Per receptor: how its weights were computed.
   std::vector<InterpolationMethod> methods;
-  /// Receptors whose donor cell is a receptor (indices into `receptors`).
-  std::vector<Index> receptor_donor_cases;
+  /// Receptors whose centre lies in no field cell of another grid, only in a
+  /// receptor or hole cell: their donors are the field cells within two face
+  /// layers of that cell (indices into `receptors`).
+  std::vector<Index> indirect_donor_cases;
 
   /// A receptor without a valid donor.
   struct Orphan {

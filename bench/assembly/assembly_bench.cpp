@@ -84,7 +84,7 @@ Json assembly_json(const TimedAssembly& t, Real n_million) {
   j["seconds_reported_by_assemble"] = t.connectivity.seconds;
   j["receptors"] = as_count(t.connectivity.n_receptors());
   j["orphans"] = static_cast<long long>(t.connectivity.orphans.size());
-  j["receptor_donor_cases"] = static_cast<long long>(t.connectivity.receptor_donor_cases.size());
+  j["indirect_donor_cases"] = static_cast<long long>(t.connectivity.indirect_donor_cases.size());
   Json grids = Json::array();
   for (const GridStatistics& s : t.connectivity.statistics) {
     Json g = Json::object();
@@ -96,7 +96,7 @@ Json assembly_json(const TimedAssembly& t, Real n_million) {
     g["body_hole"] = as_count(s.n_body_hole);
     g["orphan"] = as_count(s.n_orphan);
     g["inverse_distance"] = as_count(s.n_inverse_distance);
-    g["receptor_donor"] = as_count(s.n_receptor_donor);
+    g["indirect_donor"] = as_count(s.n_indirect_donor);
     g["overlap_volume_m3"] = s.overlap_volume;
     g["seconds"] = s.seconds;
     grids.push_back(g);

@@ -66,7 +66,7 @@ GOAL_OF = {"full_s_per_mcell": "full_s_per_mcell", "full_cpu_s_per_mcell": "full
            "reassembly_s_per_mcell": "reassembly_s_per_mcell",
            "reassembly_cpu_s_per_mcell": "reassembly_s_per_mcell"}
 COUNTS = ["cells", "field", "receptor", "hole", "body_hole", "orphan", "inverse_distance",
-          "receptor_donor"]
+          "indirect_donor"]
 
 
 def driver_command(a) -> list[str]:

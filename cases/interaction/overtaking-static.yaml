@@ -17,13 +17,10 @@
 # outside the half domain. `oversea mesh` reports per grid the cells, holes,
 # receptors and orphans, the assembly time, and the sail-to-keel clearance
 # from an FCL distance query between the bodies' triangulations.
-# Caveat: the 0 orphans owe something to the tanker. The submarine's grids
-# alone on this background leave 81 orphans at the sail-hull junction (31
-# hull, 50 sail: each grid's receptors there fall in the other's cells that
-# straddle a wall); here the tanker's grid, reaching 15 m under its keel,
-# overlaps the junction and serves them. A collar grid at the junction is
-# the cure (not yet). Flow runs on this configuration do not work yet either
-# (see README, "Marine geometry").
+# The submarine's grids alone assemble without orphans too
+# (submarine-appended.yaml). Flow on this configuration does not run yet:
+# the pressure solve breaks down at the first step (see README, "Marine
+# geometry").
 # summary.json: cells_total, orphans_total, assembly_time_s, clearance_m.
 name: overtaking-static
 description: STR-like submarine 4 m under a 300 m tanker's keel, half domain, assembled

@@ -17,21 +17,21 @@
 # chord forward; the leading edges are placed so the fins' rounded edges
 # end at 4.007 m. For meshing: the first cells are not sized for a run.
 #
-# Not yet clean: the hull-appendage junctions leave 798 orphans (hull 142
-# beside the sail's and the fins' roots, sail 296 within 3 cm of the hull,
-# 90 per fin). There the appendage grids' receptors fall in hull cells that
-# straddle the appendage's wall (their centres inside it, so holes), and
-# the hull's beside the roots in appendage cells cut by the hull. Finer hull
-# cells around the circumference trade sail orphans for hull ones (n_around
-# 160: 566 in all); thicker overlaps, fewer fringe layers and coarser walls
-# do not clear them. Collar grids at the junctions are the cure (next).
-# The STR-like configurations (cases/interaction/) have none, their hull
-# cells being fine against the sail's 2.4 m thickness.
+# Not yet clean: the hull-appendage junctions leave 188 orphans (hull 150
+# beside the sail's and the fins' roots, x 0.86-3.76 m; sail 6; 8 per
+# fin). There each grid's receptors fall in the other's receptors or in its
+# cells that straddle the other's wall; most take the field cells around
+# those (`oversea mesh`: "receptors from field cells around a non-field
+# cell"), but these find no field cell within four layers. Until receptor
+# donors were refused (they chained into singular blocks) there were 798.
+# Collar grids at the junctions are the cure (next). The STR-like
+# configurations (cases/interaction/) have none, their hull cells being
+# fine against the sail's 2.4 m thickness.
 # summary.json: cells_total, orphans_total, assembly_time_s.
 name: suboff-appended
 description: DARPA SUBOFF AFF-8 (hull, sail, four stern appendages), model scale, assembled
 assembly:
-  max_orphans: 1000
+  max_orphans: 250
 grids:
   - name: background
     generator:

@@ -56,8 +56,8 @@ std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& gr
          << s.n_orphan << " orphan cells; overlap " << s.overlap_volume << " m^3";
     if (s.n_inverse_distance > 0)
       line << "; " << s.n_inverse_distance << " receptors with inverse-distance weights";
-    if (s.n_receptor_donor > 0)
-      line << "; " << s.n_receptor_donor << " receptors with a receptor donor";
+    if (s.n_indirect_donor > 0)
+      line << "; " << s.n_indirect_donor << " receptors from field cells around a non-field cell";
     log.info(line.str());
   }
   log.info("assembly: " + std::to_string(a->connectivity.n_receptors()) + " receptors, " +
@@ -93,7 +93,7 @@ Json assembly_json(const CaseAssembly& assembly) {
     g["body_hole"] = static_cast<long long>(s.n_body_hole);
     g["orphan"] = static_cast<long long>(s.n_orphan);
     g["inverse_distance"] = static_cast<long long>(s.n_inverse_distance);
-    g["receptor_donor"] = static_cast<long long>(s.n_receptor_donor);
+    g["indirect_donor"] = static_cast<long long>(s.n_indirect_donor);
     g["overlap_volume"] = s.overlap_volume;
     g["seconds"] = s.seconds;
     grids.push_back(g);

@@ -95,6 +95,30 @@ class OversetTest(unittest.TestCase):
                 self.assertAlmostEqual(cb[0], 150.0 - 143.81, delta=0.05)
             self.assertAlmostEqual(cb[2], 8.59, delta=0.02)
 
+    def test_submarine_junctions_assemble_alone_on_1_and_2_ranks(self):
+        # Issue 7: hull, sail and three fins with no tanker overhead. At the
+        # junctions each grid's receptors fall in the other's receptors or in
+        # its cells straddling the wall; they take the field cells around
+        # those, never a receptor (no receptor rows chain), and none is left
+        # an orphan. (With receptor donors this case had 81 orphans and its
+        # momentum ILU failed on the chains' singular blocks; the flow steps
+        # run as the case's ctest.)
+        grids = []
+        for ranks in (None, 2):
+            out = self.tmp / f"sub{ranks}"
+            r = run("mesh", SOURCE / "cases/interaction/submarine-appended.yaml", "--out", out,
+                    mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            summary = json.loads((out / "summary.json").read_text())
+            self.assertEqual(summary["orphans_total"], 0)
+            grids.append(summary["assembly"]["grids"])
+        self.assertEqual(grids[0], [dict(g, seconds=grids[0][k]["seconds"])
+                                    for k, g in enumerate(grids[1])])
+        by_name = {g["name"]: g for g in grids[0]}
+        for name in ("hull", "sail", "fin-upper", "fin-lower", "fin-port"):
+            self.assertGreater(by_name[name]["indirect_donor"], 0, name)
+            self.assertGreater(by_name[name]["receptor"], by_name[name]["indirect_donor"], name)
+
     def test_body_key_needs_a_grid_that_wraps_a_body(self):
         r = run("check", SOURCE / "cases/interaction/overtaking-static.yaml",
                 "--set", "grids.background.body=submarine")

@@ -98,7 +98,7 @@ TEST(Assemble2D, CylinderOGridOverBackground) {
   for (Index cell = 0; cell < 3 * CylinderCase::n_around; ++cell) {
     EXPECT_EQ(conn.status[1][cell], CellStatus::field);
   }
-  EXPECT_TRUE(conn.receptor_donor_cases.empty());
+  EXPECT_TRUE(conn.indirect_donor_cases.empty());
   test::expect_fringe_depth(grids[0], conn.status[0], 2);
   test::expect_fringe_depth(grids[1], conn.status[1], 2);
   test::expect_valid_stencils(grids, conn, linear_2d, 1e-10);
@@ -158,7 +158,7 @@ TEST(Assemble2D, RotatedCartesianPatchOverBackground) {
       EXPECT_EQ(conn.donors[conn.donor_offsets[r]].grid, 1);
     }
   EXPECT_GT(bg.n_receptor, 0);
-  EXPECT_TRUE(conn.receptor_donor_cases.empty());
+  EXPECT_TRUE(conn.indirect_donor_cases.empty());
   test::expect_fringe_depth(grids[0], conn.status[0], 2);
   test::expect_fringe_depth(grids[1], conn.status[1], 2);
   test::expect_valid_stencils(grids, conn, linear_2d, 1e-10);

@@ -75,7 +75,7 @@ TEST(Assemble3D, SphereOGridOverABackground) {
   // donor neighbours are one-sided, fall back to inverse distance (exact for
   // constants: their weights sum to one, checked below).
   EXPECT_LE(bg.n_inverse_distance + sh.n_inverse_distance, (bg.n_receptor + sh.n_receptor) / 20);
-  EXPECT_TRUE(conn.receptor_donor_cases.empty());
+  EXPECT_TRUE(conn.indirect_donor_cases.empty());
   test::expect_fringe_depth(grids[0], conn.status[0], 2);
   test::expect_fringe_depth(grids[1], conn.status[1], 2);
   test::expect_valid_stencils(grids, conn, linear_3d, 1e-10);
@@ -130,10 +130,11 @@ TEST(Assemble3D, OwnBodyCutsItsGridAndLeavesOrphansAtTheSphere) {
       EXPECT_EQ(conn.donors[conn.donor_offsets[conn.receptor_index[1][c]]].grid, 0);
     }
   }
-  // No field donor exists around the orphaned hole, so some receptors there
-  // take receptor donors, and are reported.
-  EXPECT_FALSE(conn.receptor_donor_cases.empty());
-  test::expect_valid_stencils(grids, conn, linear_3d, 1e-10, false);
+  // Some receptors there lie only in receptor or hole cells of the other
+  // grid: they take the field cells around those, and are reported; every
+  // donor is still a field cell, so receptor rows never chain.
+  EXPECT_FALSE(conn.indirect_donor_cases.empty());
+  test::expect_valid_stencils(grids, conn, linear_3d, 1e-10);
 }
 
 }  // namespace
