@@ -13,18 +13,16 @@ Real SurfaceMesh::enclosed_volume() const {
 }
 
 Vec3 SurfaceMesh::enclosed_centroid() const {
+  return enclosed_moments().centroid();
+}
+
+VolumeMoments SurfaceMesh::enclosed_moments() const {
   // Tetrahedra from a point of the surface, which keeps round-off at the
   // body's size rather than its distance from the origin.
-  const Vec3 o = points.empty() ? Vec3::Zero() : points.front();
-  Real v = 0;
-  Vec3 moment = Vec3::Zero();
-  for (const auto& t : triangles) {
-    const Vec3 a = points[t[0]] - o, b = points[t[1]] - o, c = points[t[2]] - o;
-    const Real tet = a.dot(b.cross(c)) / 6.0;
-    v += tet;
-    moment += tet * (a + b + c) / 4.0;
-  }
-  return o + moment / v;
+  VolumeMoments m(points.empty() ? Vec3::Zero() : points.front());
+  for (const auto& t : triangles)
+    m.add_triangle(points[t[0]], points[t[1]], points[t[2]]);
+  return m;
 }
 
 Real SurfaceMesh::area() const {

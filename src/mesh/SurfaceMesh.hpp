@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/Types.hpp"
+#include "mesh/VolumeMoments.hpp"
 
 namespace oversea {
 
@@ -21,6 +22,12 @@ struct SurfaceMesh {
   Real enclosed_volume() const;
   /// Centroid of the enclosed volume (the centre of buoyancy of a hull) [m].
   Vec3 enclosed_centroid() const;
+  /// Volume, first and second moments of the enclosed volume (exact for the
+  /// polyhedron), about the first point (round-off at the body's size).
+  VolumeMoments enclosed_moments() const;
+  /// Inertia tensor of the enclosed volume per unit density about its
+  /// centroid [m⁵], in this surface's frame (multiply by ρ for kg m²).
+  Mat3 enclosed_inertia() const { return enclosed_moments().inertia_about_centroid(); }
   /// Total area [m²].
   Real area() const;
   /// True when every edge is shared by exactly two triangles with opposite
