@@ -14,6 +14,7 @@
 #include "mesh/MeshGeometry.hpp"
 #include "mesh/SurfaceMesh.hpp"
 #include "support/HexBox.hpp"
+#include "support/TestSolids.hpp"
 
 namespace oversea::test {
 
@@ -156,35 +157,6 @@ inline SurfaceMesh cylinder_surface(Real r, Real z0, Real z1, int n_around) {
     s.triangles.push_back({bottom, b, a});
     s.triangles.push_back({top, c, d});
   }
-  return s;
-}
-
-/// Latitude-longitude sphere of radius r about `centre`, outward.
-inline SurfaceMesh sphere_surface(Real r, int n_lat, int n_lon, const Vec3& centre = Vec3::Zero()) {
-  SurfaceMesh s;
-  s.name = "sphere";
-  const Real pi = std::numbers::pi;
-  s.points.push_back(centre + Vec3(0, 0, -r));
-  for (int j = 1; j < n_lat; ++j) {
-    const Real phi = -pi / 2 + pi * j / n_lat;
-    for (int i = 0; i < n_lon; ++i) {
-      const Real t = 2 * pi * i / n_lon;
-      s.points.push_back(centre + r * Vec3(std::cos(phi) * std::cos(t), std::cos(phi) * std::sin(t),
-                                           std::sin(phi)));
-    }
-  }
-  s.points.push_back(centre + Vec3(0, 0, r));
-  const Index north = static_cast<Index>(s.points.size()) - 1;
-  auto ring = [&](int j, int i) { return Index(1 + (j - 1) * n_lon + (i % n_lon)); };
-  for (int i = 0; i < n_lon; ++i) {
-    s.triangles.push_back({0, ring(1, i + 1), ring(1, i)});
-    s.triangles.push_back({north, ring(n_lat - 1, i), ring(n_lat - 1, i + 1)});
-  }
-  for (int j = 1; j < n_lat - 1; ++j)
-    for (int i = 0; i < n_lon; ++i) {
-      s.triangles.push_back({ring(j, i), ring(j, i + 1), ring(j + 1, i + 1)});
-      s.triangles.push_back({ring(j, i), ring(j + 1, i + 1), ring(j + 1, i)});
-    }
   return s;
 }
 

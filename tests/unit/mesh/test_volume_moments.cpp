@@ -9,57 +9,16 @@
 
 #include "mesh/SurfaceMesh.hpp"
 #include "mesh/VolumeMoments.hpp"
+#include "support/TestSolids.hpp"
 
 namespace oversea {
 namespace {
 
-// Box [0, a] × [0, b] × [0, c] mapped by x ↦ R x + t, triangles outward.
-SurfaceMesh box(const Vec3& size, const Mat3& rotation = Mat3::Identity(),
-                const Vec3& translation = Vec3::Zero()) {
-  SurfaceMesh s;
-  for (int k = 0; k < 8; ++k) {
-    const Vec3 corner((k & 1) * size.x(), ((k >> 1) & 1) * size.y(), ((k >> 2) & 1) * size.z());
-    s.points.push_back(rotation * corner + translation);
-  }
-  // Each face as a quad counter-clockwise seen from outside, split in two.
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    s.triangles.push_back({q[0], q[1], q[2]});
-    s.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return s;
-}
+using test::box_surface;
 
-// Ellipsoid x²/a² + y²/b² + z²/c² = 1 by latitude-longitude rings (vertices on
-// the surface, so the polyhedron is inscribed): n_lat bands, 2 n_lat around.
+// Ellipsoid with 2 n_lat points around each of its rings.
 SurfaceMesh ellipsoid(const Vec3& semi_axes, int n_lat) {
-  const int n_lon = 2 * n_lat;
-  SurfaceMesh s;
-  s.points.push_back(Vec3(0, 0, -semi_axes.z()));  // south pole
-  for (int i = 1; i < n_lat; ++i) {
-    const Real theta = std::numbers::pi * i / n_lat - std::numbers::pi / 2;
-    for (int j = 0; j < n_lon; ++j) {
-      const Real phi = 2 * std::numbers::pi * j / n_lon;
-      s.points.push_back(
-          Vec3(std::cos(theta) * std::cos(phi), std::cos(theta) * std::sin(phi), std::sin(theta))
-              .cwiseProduct(semi_axes));
-    }
-  }
-  const Index north = static_cast<Index>(s.points.size());
-  s.points.push_back(Vec3(0, 0, semi_axes.z()));
-  const auto ring = [&](int i, int j) {
-    return static_cast<Index>(1 + (i - 1) * n_lon + j % n_lon);
-  };
-  for (int j = 0; j < n_lon; ++j) {
-    s.triangles.push_back({0, ring(1, j + 1), ring(1, j)});
-    s.triangles.push_back({north, ring(n_lat - 1, j), ring(n_lat - 1, j + 1)});
-    for (int i = 1; i + 1 < n_lat; ++i) {
-      s.triangles.push_back({ring(i, j), ring(i, j + 1), ring(i + 1, j + 1)});
-      s.triangles.push_back({ring(i, j), ring(i + 1, j + 1), ring(i + 1, j)});
-    }
-  }
-  return s;
+  return test::ellipsoid_surface(semi_axes, n_lat, 2 * n_lat);
 }
 
 Mat3 box_inertia(const Vec3& l) {
@@ -70,7 +29,7 @@ Mat3 box_inertia(const Vec3& l) {
 }
 
 TEST(VolumeMoments, UnitCube) {
-  const SurfaceMesh s = box(Vec3(1, 1, 1));
+  const SurfaceMesh s = box_surface(Vec3(1, 1, 1));
   ASSERT_TRUE(s.is_closed_and_oriented());
   const VolumeMoments m = s.enclosed_moments();
   EXPECT_NEAR(m.volume(), 1.0, 1e-15);
@@ -86,7 +45,7 @@ TEST(VolumeMoments, BoxMovedAndTurnedHasTheRotatedTensorAboutItsCentroid) {
   const Vec3 size(2, 3, 5);
   const Mat3 r = Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()).toRotationMatrix();
   const Vec3 t(40, -25, 10);
-  const SurfaceMesh s = box(size, r, t);
+  const SurfaceMesh s = box_surface(size, r, t);
   const VolumeMoments m = s.enclosed_moments();
   EXPECT_NEAR(m.volume(), 30.0, 1e-12);
   EXPECT_NEAR((m.centroid() - (t + r * size / 2)).norm(), 0.0, 1e-12);
@@ -99,7 +58,8 @@ TEST(VolumeMoments, AddsClosedSolidsAboutDifferentReferencePoints) {
   // Two boxes, each accumulated about its own far point, then added: the
   // moments of both about one point (parallel-axis shifts in add()).
   const Vec3 la(2, 3, 5), lb(1, 1, 4), ta(1, 1, 1), tb(-6, 2, 0);
-  const SurfaceMesh a = box(la, Mat3::Identity(), ta), b = box(lb, Mat3::Identity(), tb);
+  const SurfaceMesh a = box_surface(la, Mat3::Identity(), ta),
+                    b = box_surface(lb, Mat3::Identity(), tb);
   VolumeMoments both(Vec3(7, 0, 0)), mb(Vec3(0, -3, 2));
   for (const auto& t : a.triangles)
     both.add_triangle(a.points[t[0]], a.points[t[1]], a.points[t[2]]);
