@@ -17,6 +17,7 @@
 #include "mesh/SweptVolume.hpp"
 #include "sim/BodyContact.hpp"
 #include "sim/BodyDrag.hpp"
+#include "sim/BodyMassProperties.hpp"
 #include "sim/CylinderMetrics.hpp"
 #include "sim/FlatPlateMetrics.hpp"
 #include "sim/FlowCheckpoint.hpp"
@@ -197,13 +198,17 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
                      ? MotionSchedule::hold_then_release(spec.motion->motion, spec.release_time)
                      : MotionSchedule::prescribed(spec.motion->motion);
     }
+    // The body axes at t = 0: the held motion's pose then, else the start's.
+    const BodyState pose =
+        schedule.mode(0.0) == MotionMode::prescribed ? schedule.motion()->state_at(0.0) : start;
+    const MassProperties mass =
+        body_mass_properties(spec, grids, mine, RigidTransform{pose.attitude, pose.position}, log);
     // A submarine's tanks set its mass as they are blown (seed A.9-A.11).
     subsystems.push_back(spec.subsystems ? std::make_unique<SubmarineSubsystems>(
                                                *spec.subsystems, spec.name, 0.0, start)
                                          : nullptr);
     bodies.push_back(std::make_unique<RigidBody>(
-        spec.name,
-        subsystems.back() ? subsystems.back()->mass_schedule() : constant_mass(spec.mass),
+        spec.name, subsystems.back() ? subsystems.back()->mass_schedule() : constant_mass(mass),
         spec.dofs, spec.integrator, schedule));
     bodies.back()->initialise(0.0, start);  // the motion's state, while held
     start = bodies.back()->state();
@@ -989,6 +994,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       o["unconverged_steps"] = body_records[b].unconverged_steps;
       o["diverging_steps"] = body_records[b].diverging_steps;
       o["max_sinking_speed"] = body_records[b].max_sinking_speed;
+      o["mass_properties"] = mass_properties_json(bodies[b]->integrator().mass_properties());
       list.push_back(o);
     }
     j["bodies"] = list;

@@ -9,6 +9,22 @@
 #include "sim/SubsystemSectionReading.hpp"
 
 namespace oversea {
+namespace {
+
+// A body without mass: and inertia: (its other mass keys are overrides).
+UniformSolidSpec read_uniform_solid(const CaseSection& b, Real density) {
+  UniformSolidSpec u;
+  u.density = b.optional<double>("solid_density", density, Range::positive());
+  if (b.has("volume"))
+    u.volume = b.required<double>("volume", Range::non_negative());
+  if (b.has("centre_of_gravity"))
+    u.centre_of_gravity = b.required<Vec3>("centre_of_gravity");
+  if (b.has("centre_of_buoyancy"))
+    u.centre_of_buoyancy = b.required<Vec3>("centre_of_buoyancy");
+  return u;
+}
+
+}  // namespace
 
 std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density) {
   std::vector<FreeBodySpec> out;
@@ -32,11 +48,29 @@ std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density
     if (b.has("origin"))
       spec.origin = b.required<Vec3>("origin");
     MassProperties& m = spec.mass;
-    m = read_mass_properties(b, density);
-    try {
-      m.validate(spec.name);
-    } catch (const InputError& e) {
-      throw InputError(spec.where + ": " + b.path() + ": " + e.what());
+    if (b.has("mass") != b.has("inertia")) {
+      const std::string given = b.has("mass") ? "mass" : "inertia";
+      throw InputError(b.where(given) + ": " + b.path() + "." + given +
+                       ": give both mass: and inertia:, or neither (the body is then a uniform "
+                       "solid of solid_density filling its body surfaces)");
+    }
+    if (b.has("mass")) {
+      if (b.has("solid_density")) {
+        throw InputError(b.where("solid_density") + ": " + b.path() +
+                         ".solid_density: makes a uniform solid of a body without mass: and "
+                         "inertia:; this one gives them (drop one or the other)");
+      }
+      m = read_mass_properties(b, density);
+      spec.volume_given = b.has("volume");
+      try {
+        m.validate(spec.name);
+      } catch (const InputError& e) {
+        throw InputError(spec.where + ": " + b.path() + ": " + e.what());
+      }
+    } else {
+      spec.uniform_solid = read_uniform_solid(b, density);
+      m.density = density;
+      m.gravity = b.optional<double>("gravity", m.gravity, Range::non_negative());
     }
     spec.velocity = read_six(b, "velocity", Vec6::Zero());
     spec.dofs = read_free_dofs(b);
@@ -51,6 +85,13 @@ std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density
     }
     read_integrator_options(b, density, spec.name, spec.integrator, &spec.fluid_iterations);
     if (auto sub = b.optional_section("subsystems")) {
+      // The subsystems (ballast) need the dry body's mass while the case is
+      // read; a uniform solid's is known only with the grids.
+      if (spec.uniform_solid) {
+        throw InputError(sub->where() + ": " + b.path() +
+                         ".subsystems: need the dry body's mass: and inertia:; give them (a "
+                         "uniform solid is not there for a body with subsystems yet)");
+      }
       spec.subsystems = read_subsystems(
           *sub, sub->optional_section("commands"), sub->optional_section("autopilot"),
           sub->optional_section("zig_zag"), sub->required<double>("length", Range::positive()),

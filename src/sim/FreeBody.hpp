@@ -15,6 +15,12 @@
 //       inertia: [10, 10, 10]      # Ix, Iy, Iz about the origin [kg m^2]
 //       volume: 0.0785             # displaced [m^3] (buoyancy; default 0)
 //       centre_of_buoyancy: [0, 0, 0]  # default: the centre of gravity
+//       # or, without mass: and inertia: (both or neither), a uniform solid
+//       # filling the union of the body surfaces of its grids (sim/BodyMassProperties):
+//       solid_density: 1025        # [kg/m^3], default the fluid's (neutrally
+//                                  # buoyant); volume, centre_of_gravity and
+//                                  # centre_of_buoyancy then default to the
+//                                  # surfaces' volume and its centroid
 //       gravity: 9.80665           # along inertial +z (z down, seed axes)
 //       velocity: [0, 0, 0, 0, 0, 0]   # initial u v w p q r, body axes
 //       free: [surge, heave]       # free DOFs (default all six)
@@ -59,12 +65,26 @@
 
 namespace oversea {
 
+/// A body given without mass: and inertia:: a uniform solid filling its body
+/// surfaces, whose mass properties are known only once the grids are
+/// (body_mass_properties, at the start of a run).
+struct UniformSolidSpec {
+  Real density = 0;  ///< ρs [kg/m³]
+  /// Overrides of what the surfaces give: CG and CB from the origin, body
+  /// axes [m]; displaced volume [m³].
+  std::optional<Vec3> centre_of_gravity, centre_of_buoyancy;
+  std::optional<Real> volume;
+};
+
 /// One free body as the case gives it.
 struct FreeBodySpec {
   std::string name;
   std::vector<std::string> grids;
   std::optional<Vec3> origin;  ///< absent: the first grid's placement
+  /// As given; for a uniform solid only ρ and g until body_mass_properties.
   MassProperties mass;
+  std::optional<UniformSolidSpec> uniform_solid;  ///< absent: mass and inertia given
+  bool volume_given = false;                      ///< `volume:` in the case
   DofMask dofs;
   IntegratorOptions integrator;
   int fluid_iterations = 2;  ///< outer iterations between correctors
@@ -82,7 +102,7 @@ struct FreeBodySpec {
 /// Reads the optional `bodies:` list; the fluid's `density` enters the
 /// buoyancy. Throws InputError naming file, line and key for bad or
 /// inconsistent input (mass not positive, inertia not positive definite,
-/// duplicate names, a grid in two bodies).
+/// only one of mass and inertia, duplicate names, a grid in two bodies).
 std::vector<FreeBodySpec> read_free_bodies(const CaseSection& root, Real density);
 
 }  // namespace oversea

@@ -20,11 +20,18 @@ Json run_light_body_comparison(const std::vector<ComponentGrid>& grids, const Fl
                        "': verification.type light-body runs the Newton corrector first and "
                        "the fixed point after it; set integrator.corrector: newton");
     }
-    if (b.mass.volume > 0)
-      mass_ratio = std::min(mass_ratio, b.mass.mass / (b.mass.density * b.mass.volume));
   }
   log.info("light body: the Newton corrector with its added-mass Jacobian");
   Json j = run_flow(grids, flow, options, out, comm, log);
+  // From the run's mass properties: a uniform solid's are known only there.
+  for (std::size_t k = 0; k < flow.bodies.size(); ++k) {
+    const Json& m = j.at("bodies").array_items()[k].at("mass_properties");
+    const Real volume = m.at("volume").number();
+    if (volume > 0) {
+      mass_ratio =
+          std::min(mass_ratio, m.at("mass").number() / (flow.bodies[k].mass.density * volume));
+    }
+  }
   bool newton_converged = true;
   for (const Json& b : j.at("bodies").array_items())
     newton_converged = newton_converged && b.at("unconverged_steps").number() == 0;

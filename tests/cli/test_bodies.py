@@ -3,6 +3,7 @@ body whose Newton corrector converges where the plain fixed point diverges,
 a free body on an O-grid moving over a background giving the one-rank
 answer on two ranks, and clear errors for inconsistent bodies."""
 import json
+import math
 import pathlib
 import shutil
 import tempfile
@@ -176,6 +177,57 @@ class FreeBodyTest(unittest.TestCase):
         self.assertLess(abs(frame["position"][0] - inertial["position"][0]), 1e-2 * rise)
         self.assertLess(abs(frame["velocity"][2] - inertial["velocity"][2]),
                         1e-3 * abs(inertial["velocity"][2]))
+
+    def test_a_body_without_mass_and_inertia_is_a_uniform_solid_of_its_surface(self):
+        # The light cylinder with no mass:, inertia: or volume: is a uniform
+        # solid of the fluid's density (2 kg/m^3 here) filling its body
+        # surface, a 64-gon prism (R = 0.5 m, L = 0.1 m along inertial y
+        # after the roll): V = n/2 R^2 sin(a) L with a = 2 pi/n, axial moment
+        # rho L J with J = n R^4 sin(a) (2 + cos a)/12 (the polygon's polar
+        # moment), transverse rho L J/2 + m L^2/12, all about its centre, the
+        # body origin. Neutrally buoyant, it stays where it is.
+        text = LIGHT_BODY.read_text()
+        text = text[:text.index("verification:")]
+        for key in ("mass: 0.0392699", "inertia: [0.00249, 0.00491, 0.00249]",
+                    "volume: 0.0785398"):
+            self.assertIn(key, text)
+            text = text.replace(key, "")
+        case = self.tmp / "solid.yaml"
+        case.write_text(text)
+        out = self.tmp / "solid"
+        r = run("run", case, "--out", out, "--set", "time.steps=2", "--set", "flow.density=2.0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        n, radius, length, rho = 64, 0.5, 0.1, 2.0
+        a = 2 * math.pi / n
+        volume = n / 2 * radius**2 * math.sin(a) * length
+        mass = rho * volume
+        polar = n * radius**4 * math.sin(a) * (2 + math.cos(a)) / 12
+        axial = rho * length * polar
+        transverse = rho * length * polar / 2 + mass * length**2 / 12
+        body = json.loads((out / "summary.json").read_text())["flow"]["bodies"][0]
+        m = body["mass_properties"]
+        self.assertAlmostEqual(m["mass"], mass, delta=1e-12 * mass)
+        self.assertAlmostEqual(m["volume"], volume, delta=1e-12 * volume)
+        for k in range(3):
+            self.assertAlmostEqual(m["centre_of_gravity"][k], 0.0, delta=1e-15)
+            self.assertAlmostEqual(m["centre_of_buoyancy"][k], 0.0, delta=1e-15)
+        expected = [[transverse, 0, 0], [0, axial, 0], [0, 0, transverse]]
+        for i in range(3):
+            for j in range(3):
+                self.assertAlmostEqual(m["inertia"][i][j], expected[i][j], delta=1e-12 * axial,
+                                       msg=(i, j))
+        log = (out / "log.txt").read_text()
+        self.assertIn("body 'cylinder': a uniform solid of 2 kg/m^3 filling the body surface "
+                      "of grid cylinder", log)
+        self.assertIn(f"body 'cylinder': mass {mass:.6g} kg", log)
+        self.assertLess(abs(body["velocity"][2]), 1e-6)  # weight = buoyancy
+        # One of mass: and inertia: alone is refused, naming the key.
+        case.write_text(text.replace("    grids: [cylinder]",
+                                     "    grids: [cylinder]\n    mass: 1.0"))
+        r = run("run", case, "--out", self.tmp / "half")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("solid.yaml", r.stderr)
+        self.assertIn("give both mass: and inertia:, or neither", r.stderr)
 
     def test_inconsistent_bodies_are_refused_before_the_first_step(self):
         text = LIGHT_BODY.read_text()
