@@ -1,5 +1,6 @@
 // A free body's mass properties from its body surfaces (issue 7): a uniform
-// prolate spheroid against its analytic mass and inertia, a hull with a sail
+// prolate spheroid (triangulated here, and from the body-of-revolution
+// generator, pitched) against its analytic mass and inertia, a hull with a sail
 // counting their overlap once, the frames (grid transform, body origin and
 // attitude), the checks of given mass properties, and the case contract.
 #include "sim/BodyMassProperties.hpp"
@@ -269,6 +270,49 @@ TEST(FreeBodyMass, OneOfMassAndInertiaIsAnError) {
   } catch (const InputError& e) {
     EXPECT_TRUE(contains(e.what(), "solid_density")) << e.what();
   }
+}
+
+TEST(BodyMassProperties, GeneratedSpheroidHullPitchedByItsTransform) {
+  // The body-of-revolution generator's 6:1 spheroid (a = 3 m, b = 0.5 m),
+  // pitched 5° by its grid's transform, a body without mass: and inertia:
+  // of the fluid's density: ρV and the analytic tensor turned by the pitch
+  // (body axes = inertial axes at t = 0), within the facets' error.
+  const Spheroid s{3.0, 0.5};
+  const Real rho = 1025, pitch = 5 * pi / 180;
+  const Mat3 r = Eigen::AngleAxisd(pitch, Vec3::UnitY()).toRotationMatrix();
+  const Mat3 exact = r * Mat3(s.inertia(rho * s.volume()).asDiagonal()) * r.transpose();
+  std::vector<Real> mass_error, inertia_error;
+  for (const int n : {24, 48, 96}) {
+    const std::string yaml =
+        "grids:\n  - name: hull\n    generator:\n"
+        "      type: body-of-revolution\n"
+        "      profile: {type: spheroid, semi_axis_x: 3.0, semi_axis_r: 0.5}\n"
+        "      n_axial: " +
+        std::to_string(2 * n) + "\n      n_around: " + std::to_string(n) +
+        "\n      end_spacing: 0.01\n      outer_distance: 0.1\n"
+        "      first_cell_height: 0.05\n      growth_ratio: 1.2\n"
+        "    transform: {pitch_deg: 5.0}\n"
+        "    patches:\n      outer: {type: far-field}\n";
+    const std::vector<ComponentGrid> grids =
+        read_component_grids(CaseDocument::parse(yaml, "case.yaml").root());
+    std::ostringstream console;
+    Log log(console);
+    const MassProperties m =
+        body_mass_properties(uniform_body(rho), grids, {0}, RigidTransform{}, log);
+    EXPECT_NEAR(m.mass, rho * grids[0].body_surface->enclosed_volume(), 1e-9 * m.mass);
+    EXPECT_NEAR(m.centre_of_gravity.norm(), 0.0, 1e-12);  // the spheroid's centre, the origin
+    mass_error.push_back(m.mass / (rho * s.volume()) - 1);
+    inertia_error.push_back((m.inertia_about_cg() - exact).cwiseAbs().maxCoeff() /
+                            exact.maxCoeff());
+  }
+  // 2 256, 9 120 and 36 672 triangles: measured mass −1.35 %, −0.323 %,
+  // −0.078 % and tensor 1.41 %, 0.340 %, 0.084 % of Iyy, second order.
+  for (std::size_t k = 1; k < mass_error.size(); ++k) {
+    EXPECT_NEAR(std::log2(mass_error[k - 1] / mass_error[k]), 2.0, 0.15) << k;
+    EXPECT_NEAR(std::log2(inertia_error[k - 1] / inertia_error[k]), 2.0, 0.15) << k;
+  }
+  EXPECT_LT(std::abs(mass_error.back()), 8.2e-4);
+  EXPECT_LT(inertia_error.back(), 8.8e-4);
 }
 
 }  // namespace
