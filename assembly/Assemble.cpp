@@ -88,6 +88,9 @@ struct GridWork {
   Box box;
   std::vector<Vec3> centre;  // inertial
   std::vector<char> body_hole, covered, forced, near_hole;
+  // Cut by a body that no grid fits with walls, and within fringe_layers of
+  // such a cell: that body's surface is in no grid.
+  std::vector<char> unfitted_hole, near_unfitted_hole;
   std::vector<CellRef> best;  // best-resolving other grid's containing cell
   std::vector<CellStatus> status;
   Real seconds = 0;
@@ -162,6 +165,8 @@ class Assembler {
     w.covered.assign(n, 0);
     w.forced.assign(n, 0);
     w.near_hole.assign(n, 0);
+    w.unfitted_hole.assign(n, 0);
+    w.near_unfitted_hole.assign(n, 0);
     w.best.assign(n, CellRef{});
     w.status.assign(n, CellStatus::field);
     for (const std::string& p : grid.overset_patches) {
@@ -179,6 +184,7 @@ class Assembler {
       const BodySolid* body = m_work[b].grid->body.get();
       if (!body)
         continue;
+      const bool fitted = !m_work[b].grid->wall_patches.empty();
       const Box body_box =
           inertial_box(body->box_min(), body->box_max(), m_work[b].grid->transform);
       for (GridWork& w : m_work) {
@@ -186,9 +192,12 @@ class Assembler {
           continue;
         const Clock::time_point start = Clock::now();
         for (Index c = 0; c < w.n_cells(); ++c) {
-          if (!w.body_hole[c] && body_box.contains(w.centre[c]) &&
-              body->contains(m_work[b].inverse.apply_to_point(w.centre[c])))
+          if (body_box.contains(w.centre[c]) &&
+              (!w.body_hole[c] || (!fitted && !w.unfitted_hole[c])) &&
+              body->contains(m_work[b].inverse.apply_to_point(w.centre[c]))) {
             w.body_hole[c] = 1;
+            w.unfitted_hole[c] = w.unfitted_hole[c] || !fitted;
+          }
         }
         w.seconds += seconds_since(start);
       }
@@ -283,6 +292,10 @@ class Assembler {
         if (w.near_hole[c] && !w.covered[c])
           w.forced[c] = 1;
       }
+      const std::vector<int> unfitted =
+          layers_from(*w.locator, w.unfitted_hole, passable, m_options.fringe_layers);
+      for (Index c = 0; c < w.n_cells(); ++c)
+        w.near_unfitted_hole[c] = unfitted[c] > 0 && unfitted[c] != unreached;
     }
   }
 
@@ -380,15 +393,14 @@ class Assembler {
 
   // The first of `others` (receptor or hole cells containing receptor
   // (g, c)'s centre) with field cells around it, which go to `cells`; invalid
-  // if none has. Next to a body hole, only a body-fitted grid (one with walls)
-  // may serve: where two such grids meet at a junction each resolves its own
-  // wall. A grid without walls resolves no wall there, and interpolating from
-  // it would hide that the body's surface is in no grid (an orphan says so).
+  // if none has. Not beside a hole cut by a body that no grid fits with
+  // walls: there interpolating from the field around would hide that the
+  // body's surface is in no grid (an orphan says so).
   CellRef indirect_donor(int g, Index c, const std::vector<CellRef>& others,
                          std::vector<Index>& cells) const {
+    if (m_work[g].near_unfitted_hole[c])
+      return CellRef{};
     for (const CellRef& d : others) {
-      if (m_work[g].near_hole[c] && m_work[d.grid].grid->wall_patches.empty())
-        continue;
       field_cells_around(d.grid, static_cast<Index>(d.cell), cells);
       if (!cells.empty())
         return d;

@@ -26,10 +26,11 @@ namespace oversea {
 /// is not a field cell makes that donor field if it was only covered, or
 /// becomes field itself if the donor must stay a receptor; this repeats until
 /// every receptor's donor is a field cell, unless none exists: then the field
-/// cells within two face layers of the receptor or hole cell containing its
-/// centre are its donors (reported in indirect_donor_cases). Donors are always
-/// field cells, so receptor rows never chain. A receptor with neither is an
-/// orphan.
+/// cells around the receptor or hole cell containing its centre (walking
+/// through receptors and body-cut cells, at most fringe_layers + 2 face layers
+/// out) are its donors, reported in indirect_donor_cases — except beside a
+/// hole cut by a body that no grid fits with walls. Donors are always field
+/// cells, so receptor rows never chain. A receptor with neither is an orphan.
 ///
 /// `hints`, the previous update's connectivity of the same grids, seeds the
 /// donor search (ignored if its sizes do not match). Throws InputError naming

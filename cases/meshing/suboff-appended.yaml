@@ -17,21 +17,16 @@
 # chord forward; the leading edges are placed so the fins' rounded edges
 # end at 4.007 m. For meshing: the first cells are not sized for a run.
 #
-# Not yet clean: the hull-appendage junctions leave 188 orphans (hull 150
-# beside the sail's and the fins' roots, x 0.86-3.76 m; sail 6; 8 per
-# fin). There each grid's receptors fall in the other's receptors or in its
-# cells that straddle the other's wall; most take the field cells around
-# those (`oversea mesh`: "receptors from field cells around a non-field
-# cell"), but these find no field cell within four layers. Until receptor
-# donors were refused (they chained into singular blocks) there were 798.
-# Collar grids at the junctions are the cure (next). The STR-like
-# configurations (cases/interaction/) have none, their hull cells being
-# fine against the sail's 2.4 m thickness.
+# The hull-appendage junctions assemble without orphans: there each grid's
+# receptors fall in the other's receptors, or in its cells that straddle
+# the other's wall, and take the field cells around those (`oversea mesh`:
+# "receptors from field cells around a non-field cell"); the hull's cells
+# beside the thin fins' holes, outside the fins' grids, take the
+# background's. Until receptor donors were refused (they chained into
+# singular blocks) this case had 798 orphans.
 # summary.json: cells_total, orphans_total, assembly_time_s.
 name: suboff-appended
 description: DARPA SUBOFF AFF-8 (hull, sail, four stern appendages), model scale, assembled
-assembly:
-  max_orphans: 250
 grids:
   - name: background
     generator:

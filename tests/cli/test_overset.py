@@ -95,7 +95,7 @@ class OversetTest(unittest.TestCase):
                 self.assertAlmostEqual(cb[0], 150.0 - 143.81, delta=0.05)
             self.assertAlmostEqual(cb[2], 8.59, delta=0.02)
 
-    def test_submarine_junctions_assemble_alone_on_1_and_2_ranks(self):
+    def test_appended_submarines_assemble_without_orphans_on_1_and_2_ranks(self):
         # Issue 7: hull, sail and three fins with no tanker overhead. At the
         # junctions each grid's receptors fall in the other's receptors or in
         # its cells straddling the wall; they take the field cells around
@@ -118,6 +118,12 @@ class OversetTest(unittest.TestCase):
         for name in ("hull", "sail", "fin-upper", "fin-lower", "fin-port"):
             self.assertGreater(by_name[name]["indirect_donor"], 0, name)
             self.assertGreater(by_name[name]["receptor"], by_name[name]["indirect_donor"], name)
+        # SUBOFF AFF-8 at model scale: thin fins rooted in the tail cone.
+        out = self.tmp / "suboff"
+        r = run("mesh", SOURCE / "cases/meshing/suboff-appended.yaml", "--out", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        summary = json.loads((out / "summary.json").read_text())
+        self.assertEqual(summary["orphans_total"], 0)
 
     def test_body_key_needs_a_grid_that_wraps_a_body(self):
         r = run("check", SOURCE / "cases/interaction/overtaking-static.yaml",
