@@ -790,8 +790,11 @@ void PimpleSolver::check_divergence() const {
       out << "velocity diverged: |u| = " << worst_speed << " m/s, above solver.velocity_limit "
           << m_options.velocity_limit << " m/s,";
     }
-    out << " in cell " << m_mesh.topology.cell_global_ids[worst_cell] << " at (" << x.x() << ", "
-        << x.y() << ", " << x.z() << ")";
+    out << " in cell " << m_mesh.topology.cell_global_ids[worst_cell];
+    // Whether it is interpolated tells a bad donor stencil from a bad cell.
+    if (!m_overset.role.empty() && m_overset.role[worst_cell] == OversetRole::receptor)
+      out << " (an overset receptor)";
+    out << " at (" << x.x() << ", " << x.y() << ", " << x.z() << ")";
     message = out.str();
   }
   throw NumericalError(m_comm.broadcast(message, teller));
