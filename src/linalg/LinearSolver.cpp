@@ -136,6 +136,7 @@ LinearSolverOptions pressure_defaults() {
   o.relative_tolerance = 1e-6;
   o.max_iterations = 200;
   o.reuse_preconditioner = true;
+  o.m_matrix_preconditioner = true;
   o.extra_options = {{"pc_hypre_boomeramg_coarsen_type", "HMIS"},
                      {"pc_hypre_boomeramg_interp_type", "ext+i"},
                      {"pc_hypre_boomeramg_P_max", "4"},
@@ -174,6 +175,8 @@ LinearSolver::~LinearSolver() {
   m_solution.reset();
   if (m_ksp)
     KSPDestroy(&m_ksp);
+  if (m_pc_matrix)
+    MatDestroy(&m_pc_matrix);
 }
 
 void LinearSolver::configure() {
@@ -284,6 +287,58 @@ void LinearSolver::check_options_used() {
   }
 }
 
+Mat LinearSolver::preconditioning_matrix(Mat a, bool new_pattern) {
+  if (new_pattern && m_pc_matrix)
+    petsc_check(MatDestroy(&m_pc_matrix), "MatDestroy");
+  if (!m_pc_matrix)
+    petsc_check(MatDuplicate(a, MAT_COPY_VALUES, &m_pc_matrix), "MatDuplicate");
+  else
+    petsc_check(MatCopy(a, m_pc_matrix, SAME_NONZERO_PATTERN), "MatCopy");
+  PetscInt first = 0, end = 0;
+  petsc_check(MatGetOwnershipRange(a, &first, &end), "MatGetOwnershipRange");
+  std::vector<PetscInt> columns;
+  std::vector<PetscScalar> values;
+  bool changed = false;
+  for (PetscInt row = first; row < end; ++row) {
+    PetscInt n = 0;
+    const PetscInt* cols = nullptr;
+    const PetscScalar* vals = nullptr;
+    petsc_check(MatGetRow(a, row, &n, &cols, &vals), "MatGetRow");
+    Real positive = 0, negative = 0;
+    for (PetscInt k = 0; k < n; ++k) {
+      if (cols[k] == row)
+        continue;
+      (vals[k] > 0 ? positive : negative) += vals[k];
+    }
+    if (positive > 0 && negative < 0) {
+      // Σ off-diagonals stays negative + positive; the diagonal is untouched.
+      const Real scale = (negative + positive) / negative;
+      columns.assign(cols, cols + n);
+      values.assign(vals, vals + n);
+      for (PetscInt k = 0; k < n; ++k) {
+        if (cols[k] != row)
+          values[k] = values[k] > 0 ? 0.0 : scale * values[k];
+      }
+    }
+    petsc_check(MatRestoreRow(a, row, &n, &cols, &vals), "MatRestoreRow");
+    if (!columns.empty()) {
+      petsc_check(MatSetValues(m_pc_matrix, 1, &row, static_cast<PetscInt>(columns.size()),
+                               columns.data(), values.data(), INSERT_VALUES),
+                  "MatSetValues");
+      columns.clear();
+      changed = true;
+    }
+  }
+  petsc_check(MatAssemblyBegin(m_pc_matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  petsc_check(MatAssemblyEnd(m_pc_matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  m_pc_matrix_differs = m_comm.max(changed ? 1.0 : 0.0) > 0;
+  if (!m_pc_matrix_differs) {
+    petsc_check(MatDestroy(&m_pc_matrix), "MatDestroy");  // no memory for a plain copy
+    return a;
+  }
+  return m_pc_matrix;
+}
+
 PetscVector& LinearSolver::work_vector(std::optional<PetscVector>& v, const PetscMatrix& a) {
   if (!v || !a.fits(*v))
     v.emplace(a.create_vector());
@@ -305,9 +360,14 @@ LinearSolveResult LinearSolver::solve(const PetscMatrix& a, const PetscVector& b
   // it off only around KSPSetUp is not enough, because block Jacobi's
   // sub-solvers take the flag when applied and rebuild then.
   const bool new_operator = id != m_matrix_id;
-  const bool fresh = new_operator || nonzero_state != m_matrix_nonzero_state || m_rebuild;
-  if (new_operator)
+  const bool new_pattern = new_operator || nonzero_state != m_matrix_nonzero_state;
+  const bool fresh = new_pattern || m_rebuild;
+  if (m_options.m_matrix_preconditioner && (fresh || !m_options.reuse_preconditioner)) {
+    petsc_check(KSPSetOperators(m_ksp, a.raw(), preconditioning_matrix(a.raw(), new_pattern)),
+                "KSPSetOperators");
+  } else if (new_operator) {
     petsc_check(KSPSetOperators(m_ksp, a.raw(), a.raw()), "KSPSetOperators");
+  }
   petsc_check(KSPSetReusePreconditioner(
                   m_ksp, m_options.reuse_preconditioner && !fresh ? PETSC_TRUE : PETSC_FALSE),
               "KSPSetReusePreconditioner");

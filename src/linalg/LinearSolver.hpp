@@ -48,6 +48,13 @@ struct LinearSolverOptions {
   /// instead of a NumericalError (segregated outer iterations often cap inner
   /// solves on purpose). Other divergence always throws.
   bool allow_max_iterations = false;
+  /// Build the preconditioner from a copy of the matrix whose rows with
+  /// positive off-diagonal entries (overset receptor rows x_r − Σ w·x_d with
+  /// negative weights) have those entries dropped and their negative ones
+  /// scaled to keep the row sum: an M-matrix, which AMG needs. The Krylov
+  /// method still solves the true matrix. Systems with no such row use the
+  /// matrix itself.
+  bool m_matrix_preconditioner = false;
   /// Further PETSc options without the leading '-' or the solver's prefix,
   /// e.g. {"pc_hypre_boomeramg_strong_threshold", "0.5"}; value "" for flags.
   std::vector<std::pair<std::string, std::string>> extra_options;
@@ -118,6 +125,10 @@ class LinearSolver {
   /// Makes the next solve rebuild the preconditioner even if it is reused.
   void rebuild_preconditioner() { m_rebuild = true; }
 
+  /// True when the last preconditioner was built from the M-matrix copy
+  /// (m_matrix_preconditioner, and some row had positive off-diagonals).
+  bool preconditioned_by_m_matrix() const { return m_pc_matrix_differs; }
+
   /// The solver's name (and options prefix without the trailing '_').
   const std::string& name() const { return m_name; }
   /// The options it was built with.
@@ -130,6 +141,9 @@ class LinearSolver {
   void check_options_used();
   // Work vector `v` with the layout of `a`'s rows, (re)made only when needed.
   static PetscVector& work_vector(std::optional<PetscVector>& v, const PetscMatrix& a);
+  // The matrix the preconditioner is built from: `a`, or m_pc_matrix made
+  // from it (m_matrix_preconditioner), refreshed to a's values.
+  Mat preconditioning_matrix(Mat a, bool new_pattern);
 
   Communicator m_comm;
   std::string m_name;
@@ -145,6 +159,8 @@ class LinearSolver {
   bool m_rebuild = false;
   bool m_checked_options = false;
   std::optional<PetscVector> m_residual, m_rhs, m_solution;
+  Mat m_pc_matrix = nullptr;  // owned; only with m_matrix_preconditioner
+  bool m_pc_matrix_differs = false;
 };
 
 }  // namespace oversea

@@ -31,6 +31,8 @@ LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, Line
       "intermediate_relative_tolerance", o.intermediate_relative_tolerance, Range::between(0, 1));
   o.max_iterations = s->optional<int>("max_iterations", o.max_iterations, Range::at_least(1));
   o.reuse_preconditioner = s->optional<bool>("reuse_preconditioner", o.reuse_preconditioner);
+  o.m_matrix_preconditioner =
+      s->optional<bool>("m_matrix_preconditioner", o.m_matrix_preconditioner);
   // PETSc's own options, by name without '-' and the solver's prefix; PETSc
   // checks them when the solver is built and after its first solve.
   if (auto extra = s->optional_section("extra_options")) {

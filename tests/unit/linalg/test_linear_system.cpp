@@ -370,6 +370,50 @@ TEST(LinearSystem, ReceptorRowsCoupleToDistantAndOtherRankCells) {
   }
 }
 
+TEST(LinearSystem, ExtrapolatingReceptorsArePreconditionedFromAnMMatrix) {
+  // Receptors extrapolated along the diagonal, x_r = 1.5 x(i+1, j+1) −
+  // 0.5 x(i+3, j+3) (exact for linear fields): the negative weight is a
+  // positive off-diagonal, which AMG cannot take (on the tanker over a refined
+  // background BoomerAMG made the residual grow). The preconditioner is built
+  // from the M-matrix copy; the solution is still the true system's.
+  const Communicator comm;
+  const Box box = make_box(comm, coordinates(10, 1.0), coordinates(10, 1.0), coordinates(3, 0.5));
+  const LocalMesh& m = box.local;
+  const Linear phi{0.5, -1.0, 2.0, 4.0};
+  std::vector<Receptor> receptors;
+  for (Index c = 0; c < m.topology.n_owned_cells; ++c) {
+    const auto [i, j, k] = box.ijk[c];
+    if (i < 1 || j < 1 || i > box.nx() - 4 || j > box.ny() - 4 || (i + 2 * j + 3 * k) % 5 != 0)
+      continue;
+    const Index d1 = box.find(i + 1, j + 1, k), d3 = box.find(i + 3, j + 3, k);
+    if (d1 >= 0 && d3 >= 0)
+      receptors.push_back({c, {{d1, 1.5}, {d3, -0.5}}});
+  }
+  FaceMatrix a = laplacian(m, phi);
+  make_receptor_rows(m, a, receptors, 6.0);
+  EXPECT_GT(comm.sum(static_cast<std::int64_t>(receptors.size())), 10);
+  const DofNumbering dofs(comm, {&m});
+  for (const bool m_matrix : {true, false}) {
+    PetscMatrix matrix(comm, dofs, m, pattern_of(a));
+    LinearSolverOptions options = tight(pressure_defaults());
+    options.m_matrix_preconditioner = m_matrix;
+    LinearSolver solver(comm, "pressure", options, "solvers.pressure");
+    std::vector<Real> field(m.topology.n_cells(), 0.0);
+    const LinearSolveResult r = solver.solve_into_cells(matrix, a, m, field);
+    EXPECT_TRUE(r.converged) << r.reason;
+    EXPECT_EQ(solver.preconditioned_by_m_matrix(), m_matrix);
+    EXPECT_LT(max_error(comm, m, field, phi), 1e-9) << "M-matrix preconditioner " << m_matrix;
+  }
+  // Interpolating receptors (weights ½, ½) need no copy: the matrix is used.
+  FaceMatrix b = laplacian(m, phi);
+  make_receptor_rows(m, b, diagonal_receptors(box, box, 0));
+  PetscMatrix matrix(comm, dofs, m, pattern_of(b));
+  LinearSolver solver(comm, "pressure", tight(pressure_defaults()), "solvers.pressure");
+  std::vector<Real> field(m.topology.n_cells(), 0.0);
+  EXPECT_TRUE(solver.solve_into_cells(matrix, b, m, field).converged);
+  EXPECT_FALSE(solver.preconditioned_by_m_matrix());
+}
+
 TEST(LinearSystem, TwoGridSystemWithCrossGridReceptors) {
   // Grid 1 lies over grid 0 (same cells, same partition); its receptors take
   // their values from grid 0's cells, addressed by stacked local index.
