@@ -141,7 +141,8 @@ LinearSolverOptions pressure_defaults() {
                      {"pc_hypre_boomeramg_interp_type", "ext+i"},
                      {"pc_hypre_boomeramg_P_max", "4"},
                      {"pc_hypre_boomeramg_agg_nl", "1"},
-                     {"pc_hypre_boomeramg_strong_threshold", "0.5"}};
+                     {"pc_hypre_boomeramg_strong_threshold", "0.5"},
+                     {"ksp_gmres_restart", "100"}};
   return o;
 }
 

@@ -73,6 +73,11 @@ struct LinearSolverOptions {
 /// low-complexity advice); strong threshold 0.5 is hypre's advice for 3-D
 /// Laplacians. On the 48³ cavity the truncation and aggressive coarsening
 /// took 1.5 more iterations per solve but cut the time loop by 45 %.
+/// GMRES restarts after 100 iterations, not PETSc's 30: on the overtaking
+/// configuration (seven grids) the first step's pressure solves took 3228
+/// iterations with 30, 716 with 50 and 314 with 100; PETSc allocates the
+/// Krylov vectors as they are needed, so solves converging sooner cost no
+/// memory for it.
 LinearSolverOptions pressure_defaults();
 
 /// Momentum and turbulence (convection-dominated, diagonally dominant, non-

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "core/Error.hpp"
 
@@ -14,7 +15,13 @@ LinearSolverOptions read_linear_solver(const std::optional<CaseSection>& s, Line
   o.origins[""] = s->where();
   for (const std::string& key : s->keys())
     o.origins[key] = s->where(key);
+  const std::string default_ksp = o.ksp_type;
   o.ksp_type = s->optional<std::string>("ksp_type", o.ksp_type);
+  if (o.ksp_type != default_ksp) {
+    // The defaults' GMRES restart belongs to GMRES.
+    std::erase_if(o.extra_options,
+                  [](const auto& option) { return option.first.starts_with("ksp_gmres_"); });
+  }
   const std::string default_pc = o.pc_type;
   o.pc_type = s->optional<std::string>("pc_type", o.pc_type);
   if (o.pc_type != default_pc) {

@@ -175,6 +175,13 @@ class FailureTest(unittest.TestCase):
         self.assertRegex(ran.stderr, re.escape(str(case)) + r":\d+:\d+: solver.pressure.extra_options: not used by PETSc")
         self.assertIn("strong_treshold", ran.stderr)
 
+    def test_another_krylov_method_drops_the_gmres_restart_of_the_defaults(self):
+        # The pressure defaults restart GMRES after 100 iterations; with
+        # BiCGStab that option would be unused, which is an error.
+        ran, checked, _ = self.run_with_solver_options("  pressure:\n    ksp_type: bcgs\n")
+        for r in (ran, checked):
+            self.assertEqual(r.returncode, 0, r.stderr)
+
 
 class CaseKeyErrorsTest(unittest.TestCase):
     """The flow keys added with the cylinder and overset cases reject bad values at their line."""
