@@ -18,9 +18,10 @@
 # receptors and orphans, the assembly time, and the sail-to-keel clearance
 # from an FCL distance query between the bodies' triangulations.
 # The submarine's grids alone assemble without orphans too
-# (submarine-appended.yaml). Flow on this configuration does not run yet:
-# the pressure solve breaks down at the first step (see README, "Marine
-# geometry").
+# (submarine-appended.yaml). Flow: both hulls still, a 3 m/s stream from
+# ahead (SST, dt 0.01 s). The grids are coarse (y+ in the thousands), so a
+# run is a check of the coupling of seven grids, not a prediction; the
+# first step takes about 300 pressure iterations, later ones about 140.
 # summary.json: cells_total, orphans_total, assembly_time_s, clearance_m.
 name: overtaking-static
 description: STR-like submarine 4 m under a 300 m tanker's keel, half domain, assembled
@@ -139,3 +140,17 @@ grids:
     transform: {yaw_deg: 180, roll_deg: -90, translation: [-24.0, -2.6, 32.757]}
     patches:
       outer: {type: overset}
+flow:
+  density: 1025.0
+  kinematic_viscosity: 1.19e-6
+  free_stream: [-3.0, 0.0, 0.0]
+  initial_velocity: [-3.0, 0.0, 0.0]
+turbulence:
+  model: sst
+  intensity: 0.05
+  viscosity_ratio: 5.0
+  wall_treatment: automatic
+time:
+  mode: transient
+  dt: 0.01
+  steps: 20
