@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <sstream>
 
 #include "core/Error.hpp"
@@ -96,6 +97,8 @@ AppendageForm::AppendageForm(const AppendageFormOptions& options)
   }
   const Real x_t = 0.5 * (lo + hi);
   const Real x_centre = x_t + m_section.half_thickness(x_t) * m_section.slope(x_t);
+  m_x_tangent = x_t;
+  m_x_centre = x_centre;
   const Real psi_t = std::atan2(1.0, -m_section.slope(x_t));
   const Real beta_t = std::acos(1 - 2 * x_t);
 
@@ -128,6 +131,27 @@ AppendageForm::AppendageForm(const AppendageFormOptions& options)
   }
   m_width = 2 * y_max;
   m_trailing_edge = m_points[static_cast<std::size_t>(samples() / 2)].x();
+  // ∫ y² dx over the −y half, exact for y linear between samples.
+  for (Index q = 0; q < samples() / 2; ++q) {
+    const Vec2& a = m_points[static_cast<std::size_t>(q)];
+    const Vec2& b = m_points[static_cast<std::size_t>(q + 1)];
+    m_square_integral += (b.x() - a.x()) * (a.y() * a.y() + a.y() * b.y() + b.y() * b.y()) / 3;
+  }
+  if (m_o.tip_cap_shape == TipCapShape::elliptic)
+    m_kappa = m_tip_cap / (0.5 * m_width * m_o.chord * taper(m_z_cap));
+}
+
+AppendageForm::SideAt AppendageForm::lower_side_at(Real x) const {
+  if (x <= 0)
+    return {0.0, Vec2(-1.0, 0.0)};
+  if (x <= m_x_tangent) {
+    return {m_section.half_thickness(x), Vec2(-m_section.slope(x), -1.0).normalized()};
+  }
+  const Real r = m_o.trailing_edge_radius, dx = x - m_x_centre;
+  if (dx >= r)
+    return {0.0, Vec2(1.0, 0.0)};
+  const Real y = std::sqrt(r * r - dx * dx);
+  return {y, Vec2(dx / r, -y / r)};
 }
 
 Real AppendageForm::taper(Real z) const {
@@ -171,13 +195,17 @@ Real AppendageForm::half_flat(Real z) const {
   return 0.5 * (1 - 2 * height / chord);
 }
 
+Real AppendageForm::plan_taper(Real z) const {
+  return on_elliptic_cap(z) ? taper(m_z_cap) : taper(z);
+}
+
 Real AppendageForm::section_length(Real z) const {
   const Real sigma = cap_blend(z);
-  return m_o.chord * taper(z) * (sigma + (1 - sigma) * 2 * half_flat(z));
+  return m_o.chord * plan_taper(z) * (sigma + (1 - sigma) * 2 * half_flat(z));
 }
 
 Real AppendageForm::section_thickness(Real z) const {
-  return m_o.chord * taper(z) * cap_blend(z) * m_width;
+  return m_o.chord * plan_taper(z) * cap_blend(z) * m_width;
 }
 
 std::vector<Real> AppendageForm::ring_samples() const {
@@ -231,19 +259,40 @@ Eigen::Vector2d AppendageForm::outline_normal(Real q) const {
   return ((1 - b.w) * m_normals[b.i] + b.w * m_normals[b.next]).normalized();
 }
 
-Vec3 AppendageForm::point(Real z, Real r) const {
-  const RingPoint rp = ring_point(r);
+Eigen::Vector2d AppendageForm::plan_point(Real z, const RingPoint& rp) const {
   const Real sigma = cap_blend(z);
   const Vec2 mid(0.5, 0.0), axis(m_o.taper_axis * m_trailing_edge, 0.0);
   const Vec2 flat(0.5 + rp.l * half_flat(z), 0.0);
-  const Vec2 p = axis + taper(z) * ((mid - axis) + sigma * (outline_point(rp.q) - mid) +
-                                    (1 - sigma) * (flat - mid));
-  return {m_o.chord * p.x(), m_o.chord * p.y(), z};
+  return axis + plan_taper(z) * ((mid - axis) + sigma * (outline_point(rp.q) - mid) +
+                                 (1 - sigma) * (flat - mid));
+}
+
+Vec3 AppendageForm::point(Real z, Real r) const {
+  const Vec2 p = plan_point(z, ring_point(r));
+  if (!on_elliptic_cap(z))
+    return {m_o.chord * p.x(), m_o.chord * p.y(), z};
+  // Lifted onto the cap, s = κ√(Y² − a²) above its base, with Y the base
+  // section's half-thickness under the point (the base is the outline
+  // scaled by its taper about the axis).
+  const Real lambda = taper(m_z_cap), axis = m_o.taper_axis * m_trailing_edge;
+  const Real y = lambda * lower_side_at(axis + (p.x() - axis) / lambda).half_thickness;
+  const Real s = m_kappa * std::sqrt(std::max(0.0, y * y - p.y() * p.y()));
+  return {m_o.chord * p.x(), m_o.chord * p.y(), m_z_cap + m_o.chord * s};
 }
 
 Vec3 AppendageForm::normal(Real z, Real r) const {
   if (z <= m_z_root_end)
     return {0, 0, -1};
+  if (on_elliptic_cap(z)) {
+    // The gradient of a² + s²/κ² − Y(x)²: (−YY', a, s/κ²), with Y' = −m_x/|m_y|
+    // from the side's normal m (finite where m_y vanishes, at the edges).
+    const Vec3 p = point(z, r);
+    const Real lambda = taper(m_z_cap), axis = m_o.taper_axis * m_trailing_edge;
+    const SideAt side = lower_side_at(axis + (p.x() / m_o.chord - axis) / lambda);
+    const Real y = m_o.chord * lambda * side.half_thickness, s = p.z() - m_z_cap;
+    const Real my = std::abs(side.normal.y());
+    return Vec3(y * side.normal.x(), p.y() * my, s * my / (m_kappa * m_kappa)).normalized();
+  }
   if (z >= m_o.span)
     return {0, 0, 1};
   // The section's own normal m, and the surface's z-tangent (∂P/∂z, 1):
@@ -277,9 +326,13 @@ Real AppendageForm::volume() const {
         0.0, 1.0);
   };
   const Real taper_at_cap = taper(m_z_cap);
+  // An elliptic cap: half-ellipses of area (π/2)κY² at every x.
+  const Real tip = m_kappa > 0 ? 0.5 * std::numbers::pi * m_kappa * m_o.chord *
+                                     std::pow(taper_at_cap, 3) * m_square_integral
+                               : cap(m_z_cap, m_tip_cap, 1.0);
   const Real integral = cap(-m_o.root_depth, m_root_cap, -1.0) + m_o.root_depth * m_area +
                         m_z_cap * (1 + taper_at_cap + taper_at_cap * taper_at_cap) / 3 * m_area +
-                        cap(m_z_cap, m_tip_cap, 1.0);
+                        tip;
   return m_o.chord * m_o.chord * integral;
 }
 
@@ -288,9 +341,11 @@ std::string AppendageForm::describe() const {
   d.precision(4);
   d << "appendage: " << m_section.describe() << " section (t/c " << m_section.thickness_ratio()
     << "), chord " << m_o.chord << " m (taper " << m_o.taper << "), span " << m_o.span
-    << " m to the tip (cap " << m_tip_cap << " m), root section " << m_o.root_depth
-    << " m below the root plane then a " << m_root_cap << " m cap, trailing edge rounded to "
-    << m_o.trailing_edge_radius << " c; volume " << volume() << " m^3";
+    << " m to the tip (" << (m_kappa > 0 ? "elliptic cap, " : "cap ") << m_tip_cap
+    << (m_kappa > 0 ? " m high at the thickest point" : " m") << "), root section "
+    << m_o.root_depth << " m below the root plane then a " << m_root_cap
+    << " m cap, trailing edge rounded to " << m_o.trailing_edge_radius << " c; volume " << volume()
+    << " m^3";
   return d.str();
 }
 

@@ -8,8 +8,8 @@
 // the root section continues for `root_depth` (inside the hull, which cuts
 // those cells away) and then closes the same way.
 //
-// Sections taper linearly about mid-chord, λ(z) = 1 + (taper − 1) z / span
-// above the root plane. On a cap of height h the section is the Minkowski
+// Sections taper linearly about the taper axis, λ(z) = 1 + (taper − 1) z /
+// span above the root plane. On a cap of height h the section is the Minkowski
 // combination σK + (1 − σ)L of the outline K and a chord segment L (the
 // chord less h at each edge), σ = √(1 − s²) with s the distance into the cap
 // over h: a convex body (its support function is concave in z) whose
@@ -17,6 +17,15 @@
 // line the grid folds its two sides onto, and the wall-normal layers over a
 // convex body cannot cross. Scaling chord and thickness by different factors
 // instead would not be convex.
+//
+// The tip cap can instead be elliptic, as SUBOFF's sail's is (Groves, Huang &
+// Chang 1989): above the cap's base every chordwise station is a quarter
+// ellipse whose height is κ times the local half-thickness Y(x), a² + s²/κ² ≤
+// Y(x)² (κ = ½ for SUBOFF), so the crest rises and falls with the thickness
+// and meets the base at both edges. Its stations are the level cap's
+// Minkowski sections (planar curves shrinking to the chord segment) lifted
+// vertically onto that surface: the same folded topology, with the crest
+// segment as the fold. The surface is convex when Y is concave.
 //
 // A ring position r ∈ [0, ring_length()) walks a section counter-clockwise
 // seen from the tip: the outline from the leading edge along the −y side to
@@ -35,6 +44,10 @@ namespace oversea {
 
 /// The thickness distribution of an appendage's section.
 enum class SectionProfile { naca, suboff_sail, suboff_fin };
+
+/// The tip cap: a level crest with a rounded planform, or elliptic stations
+/// whose height follows the section's thickness (SUBOFF's sail).
+enum class TipCapShape { level, elliptic };
 
 /// The appendage's parameters; the names are the case keys of
 /// `generator: {type: naca-appendage, section: {...}}`. Lengths in metres.
@@ -55,7 +68,11 @@ struct AppendageFormOptions {
   /// stern appendages), of the chord the rounded trailing edge leaves [-].
   Real taper_axis = 0.5;
   /// Height of the tip cap [m]; 0 takes half the tip section's thickness.
+  /// For an elliptic cap, the height above the thickest point: elsewhere it
+  /// is in proportion to the local thickness.
   Real tip_cap = 0.0;
+  /// The tip cap's shape.
+  TipCapShape tip_cap_shape = TipCapShape::level;
   /// Length of full root section below the root plane, inside the hull [m].
   Real root_depth = 1.0;
   /// Radius of the rounded trailing edge over chord [-]; the rounding
@@ -98,7 +115,9 @@ class AppendageForm {
   Eigen::Vector2d outline_normal(Real q) const;
 
   /// Surface point and outward unit normal at span position z and ring
-  /// position r; the normal is exactly −z and +z at the root and tip ends.
+  /// position r; the normal is exactly −z at the root end, and +z at a level
+  /// tip's. On an elliptic cap z is the station's parameter, the height the
+  /// crest would have at the thickest point: its points lie below it.
   Vec3 point(Real z, Real r) const;
   Vec3 normal(Real z, Real r) const;
 
@@ -128,6 +147,20 @@ class AppendageForm {
   Real taper_slope(Real z) const;
   // Half the segment L's length over chord on the cap that z lies on.
   Real half_flat(Real z) const;
+  // The taper of the station's planar curve: λ(z), or on an elliptic cap
+  // that of its base.
+  Real plan_taper(Real z) const;
+  bool on_elliptic_cap(Real z) const { return m_kappa > 0 && z > m_z_cap; }
+  // The planar curve's point at z and ring position r, in unit chords.
+  Eigen::Vector2d plan_point(Real z, const RingPoint& rp) const;
+  // The unit-chord outline's half-thickness and the −y side's outward normal
+  // at chord position x, from the section's equations and the trailing
+  // edge's circle (exact, so an elliptic cap's normal is its surface's).
+  struct SideAt {
+    Real half_thickness;
+    Eigen::Vector2d normal;
+  };
+  SideAt lower_side_at(Real x) const;
 
   AppendageFormOptions m_o;
   SectionThickness m_section;
@@ -136,6 +169,11 @@ class AppendageForm {
   Index m_thickest = 0;  // outline sample of the −y side's thickest point
   Real m_area = 0, m_width = 0;
   Real m_trailing_edge = 1;  // x/c of the rounded trailing edge's tip
+  // Where the trailing edge's circle meets the section, and its centre.
+  Real m_x_tangent = 1, m_x_centre = 1;
+  // An elliptic tip cap's height over the local half-thickness (0 for a
+  // level cap), and ∫ y² dx over the unit outline's −y half.
+  Real m_kappa = 0, m_square_integral = 0;
 };
 
 }  // namespace oversea

@@ -344,6 +344,8 @@ AppendageForm read_appendage_form(const CaseSection& s) {
   o.span = s.required<double>("span", Range::positive());
   o.taper = s.optional<double>("taper", o.taper, Range::between(0.2, 1.5));
   o.tip_cap = s.optional<double>("tip_cap", o.tip_cap, Range::non_negative());
+  if (s.has("tip_cap_shape") && s.choice("tip_cap_shape", {"level", "elliptic"}) == "elliptic")
+    o.tip_cap_shape = TipCapShape::elliptic;
   o.root_depth = s.optional<double>("root_depth", o.root_depth, Range::non_negative());
   o.trailing_edge_radius = s.optional<double>("trailing_edge_radius", o.trailing_edge_radius,
                                               Range::between(1e-4, 0.02));

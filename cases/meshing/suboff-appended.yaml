@@ -4,10 +4,12 @@
 # them, assembled over a refined background. Hull frame: x from the nose aft
 # (m), the sail on top (-z, z down).
 #   Sail: its own section (forebody, parallel middle, afterbody; t/c 0.181),
-#   chord 0.368 m from x = 0.924 m, the uniform profile up to 0.4596 m from
-#   the axis (the report's 1.507813 ft), then a cap 0.0167 m high (half the
-#   largest half-thickness; the report's cap is ellipsoidal with a height
-#   following the local thickness) to the apex at 0.4763 m (1.5625 ft).
+#   chord 0.36830 m (1.208333 ft) from x = 0.92445 m (3.032986 ft), the
+#   uniform profile up to 0.45958 m from the axis (the report's 1.507813 ft),
+#   then the report's elliptic cap: at every chordwise station a quarter
+#   ellipse half the local half-thickness high, z2 = [z1^2 - (2(y - y0))^2]^(1/2),
+#   so its crest rises to the apex at 0.47625 m (1.5625 ft) over the
+#   parallel part and falls to the cap's base at both edges.
 #   Root plane 0.2 m from the axis, inside the bow, which cuts the rest.
 #   Stern appendages at 0, 90, 180 and 270 deg: SUBOFF's section, chord
 #   c(y) = 0.88859 - 0.466308 y ft (y from the axis; linear in span, as the
@@ -65,16 +67,17 @@ grids:
       type: naca-appendage
       section:
         profile: suboff-sail
-        chord: 0.368
+        chord: 0.36830
         span: 0.27625
-        tip_cap: 0.01667
+        tip_cap: 0.016669
+        tip_cap_shape: elliptic
         root_depth: 0.02
       n_span: 32
       n_around: 48
       outer_distance: 0.05
       first_cell_height: 0.001
       growth_ratio: 1.2
-    transform: {roll_deg: 180, translation: [0.924, 0.0, -0.2]}
+    transform: {roll_deg: 180, translation: [0.92445, 0.0, -0.2]}
     patches:
       outer: {type: overset}
   - name: rudder-upper

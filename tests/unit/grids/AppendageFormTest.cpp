@@ -1,7 +1,8 @@
 // The sail and fin form (grids/AppendageForm.hpp): the NACA outline with its
 // rounded trailing edge, the taper and the caps, the ring walk with its
-// flats, the analytic normal against the surface's tangents, and the volume
-// against direct quadrature.
+// flats, the analytic normal against the surface's tangents, the volume
+// against direct quadrature, and SUBOFF's elliptic sail cap against the
+// report's equation.
 #include "grids/AppendageForm.hpp"
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 
 #include "GridChecks.hpp"
 #include "grids/NacaSection.hpp"
+#include "grids/SectionThickness.hpp"
 
 namespace oversea {
 namespace {
@@ -135,6 +137,93 @@ TEST(AppendageForm, VolumeMatchesDirectQuadrature) {
     v += area * height / n;
   }
   EXPECT_NEAR(v / form.volume(), 1.0, 1e-6);
+}
+
+// SUBOFF's sail at model scale (suboff-appended.yaml): chord 1.208333 ft, the
+// uniform profile to 1.507813 ft from the axis, the cap to 1.5625 ft.
+AppendageFormOptions suboff_sail() {
+  AppendageFormOptions o;
+  o.profile = SectionProfile::suboff_sail;
+  o.chord = 1.208333 * 0.3048;
+  o.span = 0.27625;
+  o.tip_cap = 0.5 * 0.109375 * 0.3048;  // half the largest half-thickness
+  o.tip_cap_shape = TipCapShape::elliptic;
+  o.root_depth = 0.02;
+  return o;
+}
+
+TEST(AppendageForm, EllipticCapIsTheSuboffReportsEquation) {
+  const AppendageForm form(suboff_sail());
+  const SectionThickness section = SectionThickness::suboff_sail();
+  const Real chord = 1.208333 * 0.3048, base = form.z_cap_start();
+  // Every cap point satisfies z2 = [z1² − (2(y − y0))²]^½ with y − y0 its
+  // height above the cap's base, z2 its half-thickness and z1 the
+  // section's there (Groves, Huang & Chang 1989). Away from the rounded
+  // trailing edge, to the outline's sampling.
+  Real worst = 0;
+  int checked = 0;
+  const auto ring = form.ring_samples();  // the outline's samples and the flats'
+  for (int station = 0; station <= 16; ++station) {
+    const Real z = base + (form.z_tip_end() - base) * station / 16.0;
+    for (std::size_t k = 0; k < ring.size(); k += 7) {
+      const Vec3 p = form.point(z, ring[k]);
+      if (p.x() < 0.01 * chord || p.x() > 0.97 * chord)
+        continue;
+      const Real z1 = chord * section.half_thickness(p.x() / chord), height = p.z() - base;
+      ASSERT_LE(2 * height, z1 + 1e-12) << "z = " << z << ", r = " << ring[k];
+      worst = std::max(worst, std::abs(std::abs(p.y()) - std::sqrt(z1 * z1 - 4 * height * height)));
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 5000);
+  // m, of a 0.033 m half-thickness (at the crest, z2 → 0, √ of a difference).
+  EXPECT_LT(worst, 1e-8);
+  // The crest is the fold: both sides meet on the chord plane, with the
+  // apex (the report's 1.5625 ft from the axis) above the parallel part.
+  Real apex = 0;
+  for (Real r : ring) {
+    const Vec3 a = form.point(form.z_tip_end(), r);
+    const Vec3 b = form.point(form.z_tip_end(), form.ring_length() - r);
+    EXPECT_NEAR(a.y(), 0.0, 1e-15);
+    EXPECT_NEAR((a - b).norm(), 0.0, 1e-12) << "r = " << r;
+    apex = std::max(apex, a.z());
+  }
+  EXPECT_NEAR(apex, form.z_tip_end(), 1e-12);
+  EXPECT_NEAR(apex + 0.2, 1.5625 * 0.3048, 1e-5);  // root plane 0.2 m from the axis
+}
+
+TEST(AppendageForm, EllipticCapNormalIsOrthogonalToTheSurfaceTangents) {
+  AppendageFormOptions o = sail();
+  o.taper = 0.7;
+  o.tip_cap_shape = TipCapShape::elliptic;
+  const AppendageForm form(o);
+  const Real h = 1e-6, base = form.z_cap_start();
+  const Real length = form.ring_length();
+  // (At the tip itself σ's slope is infinite: the ring's tangent only.)
+  for (Real z : {base + 0.05, base + 0.3, base + 0.7, form.z_tip_end() - 0.01, form.z_tip_end()}) {
+    for (Real r : {0.0, 300.0, 1000.0, length / 4, 1900.0, 2100.0, 2500.0, 3800.0}) {
+      const Vec3 n = form.normal(z, r);
+      const Vec3 along = z < form.z_tip_end() ? form.point(z + h, r) - form.point(z - h, r)
+                                              : Vec3(n.y(), -n.x(), 0.0);
+      const Vec3 around = (form.point(z, r + 0.25) - form.point(z, r - 0.25)) / 0.5;
+      EXPECT_NEAR(n.dot(along.normalized()), 0.0, 1e-4) << "z = " << z << ", r = " << r;
+      if (around.norm() > 1e-9) {
+        EXPECT_NEAR(n.dot(around.normalized()), 0.0, 2e-3) << "z = " << z << ", r = " << r;
+      }
+      EXPECT_GT(n.dot(form.point(z, r) - Vec3(6.0, 0.0, base - 1.0)), 0.0)
+          << "z = " << z << ", r = " << r;
+    }
+  }
+  // At the crest the normal leans from −x at the leading end through +z to
+  // +x at the trailing end, and the two sides agree (the fold).
+  const Vec3 middle = form.normal(form.z_tip_end(), form.ring_length() / 2 - 1500);
+  EXPECT_NEAR(middle.y(), 0.0, 1e-15);
+  EXPECT_GT(middle.z(), 0.9);
+  EXPECT_LT(form.normal(form.z_tip_end(), 0.0).x(), -0.2);
+  EXPECT_GT(form.normal(form.z_tip_end(), length / 2).x(), 0.15);
+  EXPECT_NEAR(
+      (form.normal(form.z_tip_end(), 700.0) - form.normal(form.z_tip_end(), length - 700.0)).norm(),
+      0.0, 1e-12);
 }
 
 TEST(AppendageForm, BadOptionsAreNamed) {

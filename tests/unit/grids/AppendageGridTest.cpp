@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "GridChecks.hpp"
 #include "core/CaseFile.hpp"
 #include "grids/GridGenerators.hpp"
@@ -101,41 +103,59 @@ TEST(AppendageGrid, BodyVolumeConvergesAtSecondOrder) {
   EXPECT_NEAR(v / form.volume(), 1.0, 1e-4);
 }
 
+TEST(AppendageGrid, EllipticCapGridIsValidAndItsVolumeConverges) {
+  // SUBOFF's sail: its cap's crest, the fold, rises and falls with the
+  // thickness.
+  AppendageFormOptions sail;
+  sail.profile = SectionProfile::suboff_sail;
+  sail.chord = 0.3683;
+  sail.span = 0.27625;
+  sail.tip_cap = 0.016669;
+  sail.tip_cap_shape = TipCapShape::elliptic;
+  sail.root_depth = 0.02;
+  const AppendageForm form(sail);
+  AppendageGridOptions o;
+  o.n_span = 32;
+  o.n_around = 48;
+  o.first_cell_height = 0.001;
+  o.outer_distance = 0.05;
+  const GeneratedGrid g = make_appendage_grid(form, o, "sail");
+  test::expect_valid_cells(g.topology);
+  test::expect_closed_outward(*g.body_surface);
+  Real volume[3];
+  for (int level = 0; level < 3; ++level) {
+    AppendageGridOptions fine = o;
+    fine.n_span = 24 << level;
+    fine.n_around = 32 << level;
+    fine.n_radial = 1;
+    fine.first_cell_height = fine.outer_distance = 0.001;
+    volume[level] = make_appendage_grid(form, fine, "sail").body_surface->enclosed_volume();
+  }
+  const Real v = test::expect_second_order(volume, "enclosed volume");
+  EXPECT_NEAR(v / form.volume(), 1.0, 1e-4);
+}
+
+// A sail's generator section: `section` the inline section map's keys.
+GeneratedGrid sail_from_case(const std::string& section, int n_around = 16, int n_radial = 3) {
+  const CaseDocument file = CaseDocument::parse(
+      "generator:\n  type: naca-appendage\n  section: {chord: 12.0, thickness_ratio: 0.20, "
+      "span: 6.857" +
+          section + "}\n  n_span: 12\n  n_around: " + std::to_string(n_around) +
+          "\n  outer_distance: 2.0\n  first_cell_height: 0.05\n  n_radial: " +
+          std::to_string(n_radial) + "\n",
+      "sail.yaml", {});
+  return generate_grid(file.root().section("generator"), "sail");
+}
+
 TEST(AppendageGrid, CaseSectionBuildsTheGrid) {
-  const CaseDocument file = CaseDocument::parse(R"(generator:
-  type: naca-appendage
-  section: {chord: 12.0, thickness_ratio: 0.20, span: 6.857, root_depth: 1.0}
-  n_span: 12
-  n_around: 16
-  outer_distance: 2.0
-  first_cell_height: 0.05
-  n_radial: 3
-)",
-                                                "sail.yaml", {});
-  const GeneratedGrid g = generate_grid(file.root().section("generator"), "sail");
-  EXPECT_EQ(g.topology.n_cells(), 12 * 16 * 3);
-  const CaseDocument odd = CaseDocument::parse(R"(generator:
-  type: naca-appendage
-  section: {chord: 12.0, thickness_ratio: 0.20, span: 6.857}
-  n_span: 12
-  n_around: 17
-  outer_distance: 2.0
-  first_cell_height: 0.05
-)",
-                                               "sail.yaml", {});
-  test::expect_input_error([&] { generate_grid(odd.root().section("generator"), "sail"); },
+  EXPECT_EQ(sail_from_case(", root_depth: 1.0").topology.n_cells(), 12 * 16 * 3);
+  test::expect_input_error([&] { sail_from_case("", 17); },
                            {"grid 'sail'", "n_around (17)", "even"});
-  const CaseDocument tall = CaseDocument::parse(R"(generator:
-  type: naca-appendage
-  section: {chord: 12.0, thickness_ratio: 0.20, span: 6.857, tip_cap: 3.5}
-  n_span: 12
-  n_around: 16
-  outer_distance: 2.0
-  first_cell_height: 0.05
-)",
-                                                "sail.yaml", {});
-  test::expect_input_error([&] { generate_grid(tall.root().section("generator"), "sail"); },
-                           {"sail.yaml:3", "tip_cap"});
+  test::expect_input_error([&] { sail_from_case(", tip_cap: 3.5"); }, {"sail.yaml:3", "tip_cap"});
+  EXPECT_TRUE(test::has_note(sail_from_case(", tip_cap_shape: elliptic"),
+                             "elliptic cap, 1.2 m high at the thickest point"));
+  test::expect_input_error([&] { sail_from_case(", tip_cap_shape: round"); },
+                           {"sail.yaml:3", "tip_cap_shape", "elliptic"});
 }
 
 }  // namespace
