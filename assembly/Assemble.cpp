@@ -358,6 +358,13 @@ class Assembler {
     }
   }
 
+  // The walk's buffers, kept across receptors: thousands are indirect, and
+  // moving grids assemble at every corrector.
+  struct WalkScratch {
+    std::vector<Index> front, next;
+    std::unordered_set<Index> seen;
+  };
+
   // Containing cell of receptor (g, c) that its stencil is built on: its best
   // candidate if that is a field cell, else the best field cell of any other
   // grid (`direct`). Failing both, the cells (receptors or holes) of other
@@ -385,9 +392,11 @@ class Assembler {
         best_field = CellRef{h, d};
       }
     }
-    std::sort(others.begin(), others.end(), [&](const CellRef& a, const CellRef& b) {
-      return ranks_above(a.grid, static_cast<Index>(a.cell), b.grid, static_cast<Index>(b.cell));
-    });
+    if (!best_field.valid()) {  // only then are `others` used
+      std::sort(others.begin(), others.end(), [&](const CellRef& a, const CellRef& b) {
+        return ranks_above(a.grid, static_cast<Index>(a.cell), b.grid, static_cast<Index>(b.cell));
+      });
+    }
     return best_field;
   }
 
@@ -397,11 +406,11 @@ class Assembler {
   // walls: there interpolating from the field around would hide that the
   // body's surface is in no grid (an orphan says so).
   CellRef indirect_donor(int g, Index c, const std::vector<CellRef>& others,
-                         std::vector<Index>& cells) const {
+                         std::vector<Index>& cells, WalkScratch& scratch) const {
     if (m_work[g].near_unfitted_hole[c])
       return CellRef{};
     for (const CellRef& d : others) {
-      field_cells_around(d.grid, static_cast<Index>(d.cell), cells);
+      field_cells_around(d.grid, static_cast<Index>(d.cell), cells, scratch);
       if (!cells.empty())
         return d;
     }
@@ -409,8 +418,9 @@ class Assembler {
   }
 
   // Field cells around the non-field cell (h, d): those of the first face
-  // layer that has any (at most indirect_layers() out) and of the layer after
-  // it, so that the linear fit has points on more than one side. The walk
+  // layer that has any (at most indirect_layers() out), and those one more
+  // step of the walk finds beyond it (from that layer's receptors and cut
+  // cells), so that the linear fit has points on more than one side. The walk
   // crosses receptors (a fringe) and cells cut by a body (straddling a wall),
   // never cells cut because a finer grid covers them: beyond those the field
   // is far from the receptor, and the honest answer is an orphan. This is the
@@ -420,11 +430,14 @@ class Assembler {
   // can close into cycles whose blocks are singular (with hull, sail and
   // background, the momentum ILU failed on them). Empty when no field cell
   // is that close.
-  void field_cells_around(int h, Index d, std::vector<Index>& cells) const {
+  void field_cells_around(int h, Index d, std::vector<Index>& cells, WalkScratch& scratch) const {
     const GridWork& o = m_work[h];
     cells.clear();
-    std::vector<Index> front{d}, next;
-    std::unordered_set<Index> seen{d};
+    std::vector<Index>&front = scratch.front, &next = scratch.next;
+    std::unordered_set<Index>& seen = scratch.seen;
+    front.assign(1, d);
+    seen.clear();
+    seen.insert(d);
     int last = indirect_layers();
     for (int layer = 1; layer <= last && !front.empty(); ++layer) {
       next.clear();
@@ -459,6 +472,7 @@ class Assembler {
     std::vector<Real> weights;
     std::vector<Index> around;
     std::vector<CellRef> others;
+    WalkScratch scratch;
     for (int g = 0; g < n_grids(); ++g) {
       GridWork& w = m_work[g];
       const Clock::time_point start = Clock::now();
@@ -472,7 +486,7 @@ class Assembler {
         CellRef donor = choose_donor(g, c, others);
         const bool direct = donor.valid();
         if (!direct)
-          donor = indirect_donor(g, c, others, around);
+          donor = indirect_donor(g, c, others, around, scratch);
         if (!donor.valid()) {
           w.status[c] = CellStatus::orphan;
           out.orphans.push_back({CellRef{g, c}, w.centre[c]});

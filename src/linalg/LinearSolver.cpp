@@ -289,17 +289,13 @@ void LinearSolver::check_options_used() {
 }
 
 Mat LinearSolver::preconditioning_matrix(Mat a, bool new_pattern) {
-  if (new_pattern && m_pc_matrix)
-    petsc_check(MatDestroy(&m_pc_matrix), "MatDestroy");
-  if (!m_pc_matrix)
-    petsc_check(MatDuplicate(a, MAT_COPY_VALUES, &m_pc_matrix), "MatDuplicate");
-  else
-    petsc_check(MatCopy(a, m_pc_matrix, SAME_NONZERO_PATTERN), "MatCopy");
+  // Scan first and copy only when some row has positive off-diagonals, so a
+  // matrix that is already an M-matrix (every single-grid case) costs one
+  // pass over its rows and no copy.
   PetscInt first = 0, end = 0;
   petsc_check(MatGetOwnershipRange(a, &first, &end), "MatGetOwnershipRange");
-  std::vector<PetscInt> columns;
+  std::vector<PetscInt> rows, row_start{0}, columns;
   std::vector<PetscScalar> values;
-  bool changed = false;
   for (PetscInt row = first; row < end; ++row) {
     PetscInt n = 0;
     const PetscInt* cols = nullptr;
@@ -314,29 +310,32 @@ Mat LinearSolver::preconditioning_matrix(Mat a, bool new_pattern) {
     if (positive > 0 && negative < 0) {
       // Σ off-diagonals stays negative + positive; the diagonal is untouched.
       const Real scale = (negative + positive) / negative;
-      columns.assign(cols, cols + n);
-      values.assign(vals, vals + n);
+      rows.push_back(row);
       for (PetscInt k = 0; k < n; ++k) {
-        if (cols[k] != row)
-          values[k] = values[k] > 0 ? 0.0 : scale * values[k];
+        columns.push_back(cols[k]);
+        values.push_back(cols[k] == row ? vals[k] : vals[k] > 0 ? 0.0 : scale * vals[k]);
       }
+      row_start.push_back(static_cast<PetscInt>(columns.size()));
     }
     petsc_check(MatRestoreRow(a, row, &n, &cols, &vals), "MatRestoreRow");
-    if (!columns.empty()) {
-      petsc_check(MatSetValues(m_pc_matrix, 1, &row, static_cast<PetscInt>(columns.size()),
-                               columns.data(), values.data(), INSERT_VALUES),
-                  "MatSetValues");
-      columns.clear();
-      changed = true;
-    }
+  }
+  m_pc_matrix_differs = m_comm.max(rows.empty() ? 0.0 : 1.0) > 0;
+  if (m_pc_matrix && (new_pattern || !m_pc_matrix_differs))
+    petsc_check(MatDestroy(&m_pc_matrix), "MatDestroy");
+  if (!m_pc_matrix_differs)
+    return a;
+  if (!m_pc_matrix)
+    petsc_check(MatDuplicate(a, MAT_COPY_VALUES, &m_pc_matrix), "MatDuplicate");
+  else
+    petsc_check(MatCopy(a, m_pc_matrix, SAME_NONZERO_PATTERN), "MatCopy");
+  for (std::size_t r = 0; r < rows.size(); ++r) {
+    const PetscInt n = row_start[r + 1] - row_start[r];
+    petsc_check(MatSetValues(m_pc_matrix, 1, &rows[r], n, columns.data() + row_start[r],
+                             values.data() + row_start[r], INSERT_VALUES),
+                "MatSetValues");
   }
   petsc_check(MatAssemblyBegin(m_pc_matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   petsc_check(MatAssemblyEnd(m_pc_matrix, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
-  m_pc_matrix_differs = m_comm.max(changed ? 1.0 : 0.0) > 0;
-  if (!m_pc_matrix_differs) {
-    petsc_check(MatDestroy(&m_pc_matrix), "MatDestroy");  // no memory for a plain copy
-    return a;
-  }
   return m_pc_matrix;
 }
 
