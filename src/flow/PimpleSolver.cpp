@@ -543,24 +543,39 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
   }
 
   // V/A per cell: the same for all components (their diagonals differ only in
-  // boundary terms that are identical for every component here).
-  // V/A per cell: the same for all components (their diagonals differ only in
   // boundary terms that are identical for every component here). The
   // consistent variant (SIMPLEC, Van Doormaal & Raithby 1984) uses
   // V/(A + Σ_N a_N) instead, since SIMPLE's neglect of the neighbours'
   // corrections diverges in outer iterations once they outweigh the time term.
   std::vector<Real> r_a(g.n_cells, 0.0), r_a_simple(g.n_cells, 0.0);
-  {
+  if (m_options.consistent) {
     std::vector<Real> row_sum(momentum[0].diagonal);
     for (Index f = 0; f < g.n_internal_faces; ++f) {
       row_sum[g.owner[f]] += momentum[0].upper[f];
       if (g.neighbour[f] < n)
         row_sum[g.neighbour[f]] += momentum[0].lower[f];
     }
+    // Less the cell's net outflow: the convection's share of the row sum is
+    // the flux's continuity error, which vanishes once the step converges
+    // but not before. Where a flux that does not yet conserve mass pours
+    // into a cell (an impulsive start against a wall: a uniform stream at a
+    // hull's nose), it exceeded the time term V/Δt at larger steps, and
+    // V/(A + Σ a_N) turned negative: the pressure equation lost its sign
+    // and no solver converged (a submarine's cold start failed above
+    // Δt = 0.01 s, and ran at 0.2 s once warm).
+    for (Index f = 0; f < g.n_faces; ++f) {
+      row_sum[g.owner[f]] -= relative_flux[f];
+      if (f < g.n_internal_faces && g.neighbour[f] < n)
+        row_sum[g.neighbour[f]] += relative_flux[f];
+    }
     for (Index c = 0; c < n; ++c) {
       r_a_simple[c] = g.volume[c] / momentum[0].diagonal[c];
-      r_a[c] = m_options.consistent ? g.volume[c] / row_sum[c] : r_a_simple[c];
+      // Without a time term or relaxation the sum can still vanish: SIMPLE.
+      r_a[c] = row_sum[c] > 0 ? g.volume[c] / row_sum[c] : r_a_simple[c];
     }
+  } else {
+    for (Index c = 0; c < n; ++c)
+      r_a[c] = r_a_simple[c] = g.volume[c] / momentum[0].diagonal[c];
   }
   exchange(r_a);
   exchange(r_a_simple);

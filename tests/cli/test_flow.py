@@ -210,5 +210,20 @@ class CaseKeyErrorsTest(unittest.TestCase):
         self.check_error("verification/cavity-re100.yaml", "solver.velocity_limit=-1", "solver.velocity_limit")
 
 
+class ImpulsiveStartTest(unittest.TestCase):
+    """A uniform stream started against a body: until the step converges,
+    the flux pours into the cells at the nose through faces whose
+    neighbours' walls block it. SIMPLEC's V/(A + sum a_N) carried that
+    continuity error and turned negative once it outweighed V/dt, and the
+    pressure solve failed at the first step (the appended submarine above
+    dt = 0.01 s; once warm it ran at 0.2 s)."""
+
+    def test_appended_submarine_starts_from_rest_at_a_large_step(self):
+        flow = run_case("interaction/submarine-appended.yaml", "time.dt=0.2", "time.steps=2")["flow"]
+        self.assertEqual(flow["steps"], 2)
+        self.assertLess(flow["max_continuity_error"], 1e-6)
+        self.assertLess(flow["max_fringe_imbalance"], 0.05)
+
+
 if __name__ == "__main__":
     unittest.main()
