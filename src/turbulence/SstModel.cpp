@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 #include "core/Error.hpp"
 #include "mesh/HaloExchange.hpp"
@@ -341,6 +342,10 @@ void SstModel::update_eddy_viscosity(const FvGeometry& g, const std::vector<Real
     m_nut[cell] = sst_eddy_viscosity(c, k, w, strain[cell], f2);
   }
   exchange(m_nut);
+  update_face_eddy_viscosity(g);
+}
+
+void SstModel::update_face_eddy_viscosity(const FvGeometry& g) {
   for (Index f = 0; f < g.n_internal_faces; ++f)
     m_nut_face[f] = face_value(g, m_nut, f);
   for (std::size_t p = 0; p < m_patches.size(); ++p) {
@@ -356,6 +361,63 @@ void SstModel::update_eddy_viscosity(const FvGeometry& g, const std::vector<Real
         m_nut_face[f] = 0.0;
       }
   }
+}
+
+void SstModel::move(const FvGeometry& geometry, std::vector<Real> wall_distance, bool turned) {
+  if (wall_distance.size() != static_cast<std::size_t>(geometry.n_cells))
+    throw std::logic_error("SstModel::move: wall distances for another mesh");
+  m_wall_distance = std::move(wall_distance);
+  if (turned)
+    m_ls = make_least_squares_weights(geometry);
+}
+
+Index SstModel::reconnect(const FvGeometry& g, const std::vector<OversetRole>& before,
+                          const OversetRows& rows, const OversetRows& uncovered) {
+  if (before.size() != static_cast<std::size_t>(g.n_cells) || rows.role.size() != before.size())
+    throw std::logic_error("SstModel::reconnect: roles for another mesh");
+  std::vector<char> revived(static_cast<std::size_t>(g.n_cells), 0);
+  for (Index c = 0; c < g.n_cells; ++c)
+    revived[c] = before[c] == OversetRole::hole && rows.role[c] != OversetRole::hole;
+  // Interpolation weights may be negative (extrapolating stencils): what
+  // they give is floored, as solve() floors what the equations give.
+  const Real k_floor = k_floor_fraction * m_options.inflow_k;
+  const Real w_floor = omega_floor_fraction * m_options.inflow_omega;
+  auto floor_revived = [&](std::vector<Real>& x, Real floor) {
+    for (Index c = 0; c < g.n_cells; ++c) {
+      if (revived[c] && !(x[c] >= floor))
+        x[c] = floor;
+    }
+  };
+  // Uncovered field cells first: receptors may take them as donors.
+  auto fill = [&](std::vector<Real>& x, Real floor) {
+    interpolate_selected(uncovered, revived, x);
+    exchange(x);
+    interpolate_selected(rows, revived, x);
+    exchange(x);
+    floor_revived(x, floor);
+  };
+  for (std::vector<Real>* x : {&m_k.cells, &m_k_old, &m_k_old_old})
+    fill(*x, k_floor);
+  for (std::vector<Real>* x : {&m_omega.cells, &m_omega_old, &m_omega_old_old})
+    fill(*x, w_floor);
+  fill(m_nut, 0.0);
+  fill(m_f1, 0.0);
+  // Receptors whose donors changed: the values their rows will give.
+  for (auto [x, floor] : {std::pair{&m_k.cells, k_floor}, std::pair{&m_omega.cells, w_floor}}) {
+    interpolate_receptors(rows, *x);
+    for (const Index c : rows.receptors) {
+      if (!((*x)[c] >= floor))
+        (*x)[c] = floor;
+    }
+    exchange(*x);
+  }
+  update_boundary_values(g, m_k);
+  update_boundary_values(g, m_omega);
+  update_face_eddy_viscosity(g);
+  Index n = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    n += revived[c];
+  return n;
 }
 
 void SstModel::write_checkpoint(BinaryWriter& out) const {

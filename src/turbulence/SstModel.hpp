@@ -84,6 +84,20 @@ class SstModel {
   /// What the last solve() reported (e.g. the cells it clipped).
   const SstReport& last_report() const { return m_last_report; }
 
+  /// The cells moved rigidly (PimpleSolver::move_rigidly) to `geometry`:
+  /// `wall_distance` replaces every local cell's distance, and when some
+  /// cells `turned`, the least-squares gradient weights are built again
+  /// from their turned neighbour vectors.
+  void move(const FvGeometry& geometry, std::vector<Real> wall_distance, bool turned);
+  /// The overset coupling changed from roles `before` to `rows` (as
+  /// PimpleSolver::reconnect): cells that were holes and now are not take
+  /// k, ω and ν_t at every time level from their donors (`uncovered` first,
+  /// then `rows`), floored so they stay positive; receptors are
+  /// interpolated afresh; the face eddy viscosity follows. Returns the
+  /// number of owned cells revived.
+  Index reconnect(const FvGeometry& geometry, const std::vector<OversetRole>& before,
+                  const OversetRows& rows, const OversetRows& uncovered);
+
   const ScalarField& k() const { return m_k; }
   const ScalarField& omega() const { return m_omega; }
   /// ν_t of every local cell [m²/s].
@@ -124,6 +138,8 @@ class SstModel {
   void exchange(std::vector<Real>& values) const;
   void update_boundary_conditions(const FvGeometry& g, const std::vector<Real>& flux);
   void update_eddy_viscosity(const FvGeometry& g, const std::vector<Real>& strain_rate);
+  /// ν_t on the faces from the cells' (walls: the wall law's, or zero).
+  void update_face_eddy_viscosity(const FvGeometry& g);
 };
 
 }  // namespace oversea
