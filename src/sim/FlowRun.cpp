@@ -250,15 +250,6 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     if (g.motion && flow.pimple.steady)
       throw InputError("grid '" + g.name + "': motion: a moving grid needs time.mode transient");
   }
-  if (flow.turbulence.model != "laminar") {
-    for (const ComponentGrid& g : grids) {
-      if (g.motion) {
-        throw InputError("grid '" + g.name + "' moves, and turbulence." + flow.turbulence.model +
-                         " keeps the wall distance of t = 0: turbulence on moving grids is not "
-                         "there yet (run it laminar, or keep the grids fixed)");
-      }
-    }
-  }
   const std::optional<GridMotion> motion = options.assembly ? std::nullopt : grids.front().motion;
   const std::optional<GridMotion>& frame = flow.frame;
   if (frame && flow.pimple.steady)
@@ -530,6 +521,12 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       flow_solver.match_overset_pattern();
     else if (motion)
       grid.transform = motion->displacement(time) * placement;
+    // The checkpoint restored where the cells are; the wall distance (not
+    // in it) follows from there and from where the walls are now.
+    if (mover)
+      flow_solver.grids_moved(mover->displacements(time));
+    else if (motion)
+      flow_solver.grids_moved({motion->displacement(time)});
     log.info("restart from " + options.restart_from->string() + ": step " + std::to_string(p.step) +
              ", t " + fixed(time));
   }
@@ -587,6 +584,9 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   // What a moving step costs besides the flow: moving the grids (swept
   // volumes, geometry, new matrices) and the bodies (loads, correctors).
   double motion_seconds = 0, body_seconds = 0;
+  // Of which the turbulence model's wall distance (every move of the grids).
+  double wall_distance_seconds = 0;
+  long long wall_distance_updates = 0;
   auto since = [](std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   };
@@ -615,15 +615,18 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
           max_orphans = std::max(max_orphans, update.orphans);
           max_revived = std::max(max_revived, revived);
           assembly_seconds += comm.max(update.seconds);
-          motion_seconds += since(t0) - update.seconds;
         } else if (motion) {
           const std::vector<Real> swept = swept_volumes(
               local.topology, transform_points(local.topology.points, from[0] * placement),
               transform_points(local.topology.points, to[0] * placement));
           solver.move_rigidly(to[0] * from[0].inverse(), swept);
           grid.transform = to[0] * placement;
-          motion_seconds += since(t0);
         }
+        // The walls have moved too: every cell's distance to them.
+        const double distance_s = flow_solver.grids_moved(to);
+        wall_distance_seconds += distance_s;
+        ++wall_distance_updates;
+        motion_seconds += since(t0) - update.seconds - distance_s;
       };
       auto displacements_at = [&](Real t) {
         return mover    ? mover->displacements(t)
@@ -1002,13 +1005,21 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   if (mover || motion || !bodies.empty()) {
     // One moving step's cost, split (slowest rank of each part, per step).
     const int steps_run = std::max(1, std::min(step, flow.steps) - first_step + 1);
-    const double motion_s = comm.max(motion_seconds), body_s = comm.max(body_seconds);
+    const double motion_s = comm.max(motion_seconds), body_s = comm.max(body_seconds),
+                 distance_s = comm.max(wall_distance_seconds);
     Json c = Json::object();
     c["total_s"] = wall / steps_run;
     c["assembly_s"] = assembly_seconds / steps_run;
     c["grid_motion_s"] = motion_s / steps_run;
     c["bodies_s"] = body_s / steps_run;
-    c["flow_s"] = (wall - assembly_seconds - motion_s - body_s) / steps_run;
+    c["flow_s"] = (wall - assembly_seconds - motion_s - body_s - distance_s) / steps_run;
+    if (flow_solver.turbulence()) {
+      // The turbulence model's distance to the walls where they moved: the
+      // step's share, and one update's (every predictor and corrector move).
+      c["wall_distance_s"] = distance_s / steps_run;
+      c["wall_distance_s_per_update"] =
+          distance_s / static_cast<double>(std::max(1LL, wall_distance_updates));
+    }
     c["assembly_fraction"] = wall > 0 ? assembly_seconds / wall : 0.0;
     j["step_cost"] = c;
   }

@@ -1,6 +1,7 @@
 #include "sim/GridFlow.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "linalg/PetscSession.hpp"
@@ -132,14 +133,14 @@ GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& f
   if (!overset.role.empty())
     m_solver->set_overset(std::move(overset));
   if (flow.turbulence.model == "sst")
-    attach_turbulence(grid, flow, momentum_options);
+    attach_turbulence(grid, flow, momentum_options, log);
   // The solver keeps the geometry it needs (FvGeometry); the local mesh's copy
   // only served to build the boundary conditions.
   m_local.geometry = MeshGeometry{};
 }
 
 void GridFlow::attach_turbulence(const ComponentGrid& grid, const FlowCase& flow,
-                                 const LinearSolverOptions& options) {
+                                 const LinearSolverOptions& options, Log& log) {
   std::vector<TurbulenceBoundary> kinds;
   std::vector<Index> walls;
   for (std::size_t p = 0; p < grid.patches.size(); ++p) {
@@ -166,14 +167,22 @@ void GridFlow::attach_turbulence(const ComponentGrid& grid, const FlowCase& flow
   o.relaxation = flow.turbulence.relaxation;
   o.automatic_wall_treatment = flow.turbulence.automatic_walls;
   const FvGeometry& g = m_solver->geometry();
-  // The geometry is in the grid's placed frame, its points in its own.
-  // Without walls (a free stream, a channel of slip planes) every cell is
-  // far from one: F1 = F2 = 0, the k-ε branch.
-  std::vector<Real> distance =
-      walls.empty() ? std::vector<Real>(static_cast<std::size_t>(g.n_cells), 1e30)
-                    : wall_distance(m_local.topology,
-                                    transform_points(m_local.topology.points, grid.transform), g,
-                                    walls, m_comm);
+  // The geometry is in the grid's placed frame (as at t = 0), its points in
+  // its own. Without walls (a free stream, a channel of slip planes) every
+  // cell is far from one, wherever the grids move: F1 = F2 = 0, the k-ε
+  // branch, which is what free-stream turbulence decays by.
+  std::vector<Real> distance(static_cast<std::size_t>(g.n_cells), 1e30);
+  if (walls.empty()) {
+    log.info(
+        "turbulence: no wall patch, so no cell is near a wall (F1 = F2 = 0: the k-epsilon "
+        "branch everywhere)");
+  } else {
+    const OversetRows& rows = m_solver->overset();
+    m_walls = std::make_unique<MovingWallDistance>(
+        m_local.topology, transform_points(m_local.topology.points, grid.transform), g.cell_centre,
+        rows.zone, rows.zone.empty() ? 1 : rows.n_zones, walls, m_comm);
+    distance = m_walls->initial();
+  }
   // k and ω reuse the momentum matrix and Krylov solver (same pattern).
   const bool steady = flow.pimple.steady;
   auto solve = [this, options, steady](const FaceMatrix& m, std::vector<Real>& x, bool final) {
@@ -202,7 +211,33 @@ std::int64_t GridFlow::reconnect(OversetRows rows, const OversetRows& uncovered)
   // at construction; the linear solvers see new matrices and set up afresh.
   m_momentum_matrix = PetscMatrix(m_comm, m_dofs, m_local, overset_pattern(rows));
   m_pressure_matrix = PetscMatrix(m_comm, m_dofs, m_local, overset_pattern(rows));
-  return m_comm.sum(std::int64_t{m_solver->reconnect(std::move(rows), uncovered)});
+  std::vector<OversetRole> before;
+  if (m_turbulence)
+    before = m_solver->overset().role;
+  const Index revived = m_solver->reconnect(std::move(rows), uncovered);
+  if (m_turbulence) {
+    // k and ω of revived cells, like their velocity, before any system sees them.
+    m_turbulence->reconnect(m_solver->geometry(), before, m_solver->overset(), uncovered);
+    m_solver->set_eddy_viscosity(m_turbulence->face_eddy_viscosity());
+  }
+  return m_comm.sum(std::int64_t{revived});
+}
+
+double GridFlow::grids_moved(const std::vector<RigidTransform>& displacement) {
+  if (!m_turbulence)
+    return 0.0;
+  const auto start = std::chrono::steady_clock::now();
+  const FvGeometry& g = m_solver->geometry();
+  // Turned: some zone's rotation is not what it was at the last call (the
+  // first call, after a restart restored moved cells, rebuilds anyway).
+  bool turned = m_displacement.size() != displacement.size();
+  for (std::size_t z = 0; z < displacement.size() && !turned; ++z)
+    turned = displacement[z].rotation.coeffs() != m_displacement[z].rotation.coeffs();
+  m_displacement = displacement;
+  std::vector<Real> distance =
+      m_walls ? m_walls->distance(g.cell_centre, displacement) : m_turbulence->wall_distance();
+  m_turbulence->move(g, std::move(distance), turned);
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
 void GridFlow::match_overset_pattern() {

@@ -15,6 +15,7 @@
 #include "sim/ComponentGrid.hpp"
 #include "sim/FlowCase.hpp"
 #include "turbulence/SstModel.hpp"
+#include "turbulence/WallDistance.hpp"
 
 namespace oversea {
 
@@ -55,6 +56,12 @@ class GridFlow {
   /// New matrices with the pattern of the solver's overset rows as they are
   /// (after read_checkpoint restored the rows of moved grids). Collective.
   void match_overset_pattern();
+  /// After the grids moved (PimpleSolver::move_rigidly, a re-assembly):
+  /// `displacement[z]` is zone z's (component grid's, or the lone grid's)
+  /// displacement from t = 0. The turbulence model gets every cell's
+  /// distance to the walls where they now are, and its gradient weights
+  /// follow turned cells. Not collective. Returns the seconds it took.
+  double grids_moved(const std::vector<RigidTransform>& displacement);
   /// The turbulence model, or null for a laminar case.
   const SstModel* turbulence() const { return m_turbulence.get(); }
   SstModel* turbulence() { return m_turbulence.get(); }
@@ -72,9 +79,13 @@ class GridFlow {
   LinearSolver m_momentum_solver, m_pressure_solver;
   std::unique_ptr<PimpleSolver> m_solver;
   std::unique_ptr<SstModel> m_turbulence;
+  // The walls of all grids, gathered at t = 0 (null: no wall, or laminar).
+  std::unique_ptr<MovingWallDistance> m_walls;
+  // The displacements grids_moved() last had (empty: none yet).
+  std::vector<RigidTransform> m_displacement;
 
   void attach_turbulence(const ComponentGrid& grid, const FlowCase& flow,
-                         const LinearSolverOptions& options);
+                         const LinearSolverOptions& options, Log& log);
 };
 
 }  // namespace oversea

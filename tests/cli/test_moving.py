@@ -114,6 +114,51 @@ class MovingGridTest(unittest.TestCase):
             for column in ("orphans", "receptors", "revived_cells", "assembly_s"):
                 self.assertIn(column, header)
 
+    def test_sst_keeps_a_uniform_stream_and_uniform_turbulence_on_moving_grids(self):
+        # k-omega SST on the same moving grids (no wall: F1 = F2 = 0, the
+        # k-epsilon branch). The stream carries decaying free-stream
+        # turbulence, so nu_t varies, and the velocity must stay uniform
+        # all the same (through nu_t's faces, the receptor rows of k and
+        # omega and the revived cells).
+        from test_turbulence import cell_arrays  # (it imports this module)
+        # Steps of 0.2 s, in which the patch moves up to 1.3 cells of the
+        # background's: cells it uncovers go from hole to field at once.
+        sst = ["--set", "turbulence={model: sst, k: 1.0e-4, omega: 1.0}", "--set", "time.dt=0.2",
+               "--set", "time.steps=10"]
+        out = self.tmp / "stream"
+        r = run("run", FREESTREAM, "--out", out, *sst)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("no wall patch", r.stdout)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        self.assertLess(flow["max_velocity_deviation"], 1e-12)
+        self.assertGreater(flow["max_revived_cells"], 0)
+        # In fluid at rest nothing enters from the far field: k and omega
+        # decay alike in every cell (dk/dt = -beta* omega k, domega/dt =
+        # -beta2 omega^2), so they must stay uniform to round-off while the
+        # patch moves, cells it uncovers take their donors' k and omega at
+        # every time level, and the mesh-motion fluxes close on every cell.
+        # Revived cells that kept the values they had when they were
+        # covered put 3 % into the field.
+        case = self.tmp / "rest.yaml"
+        text = FREESTREAM.read_text()
+        case.write_text(text[:text.index("verification:")])
+        out = self.tmp / "rest"
+        r = run("run", case, "--out", out, *sst, "--set", "flow.free_stream=[0, 0, 0]",
+                "--set", "flow.initial_velocity=[0, 0, 0]", "--set", "output.interval=10",
+                *tight_linear_tolerances())
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertGreater(json.loads((out / "summary.json").read_text())["flow"]["max_revived_cells"], 0)
+        arrays = cell_arrays(out / "vtk/overset_10.vtu", ("k", "omega", "iblank"))
+        spread, values = {}, {}
+        for name in ("k", "omega"):
+            values[name] = [v for v, i in zip(arrays[name], arrays["iblank"]) if i != 0]
+            spread[name] = (max(values[name]) - min(values[name])) / max(values[name])
+            self.assertLess(spread[name], 1e-12, name)
+        # It did decay: by (1 + 0.0828 t)^(-0.09/0.0828) = 0.85 at t = 2 s.
+        self.assertAlmostEqual(max(values["k"]) / 1e-4, 0.846, delta=0.01)
+        print(f"uniform k, omega on moving grids: relative spread k {spread['k']:.1e}, "
+              f"omega {spread['omega']:.1e}; stream |u - U|/|U| {flow['max_velocity_deviation']:.1e}")
+
     def test_a_vortex_is_not_dragged_along_by_the_grid(self):
         # The same vortex on a fixed grid and on one sliding at 0.5 m/s (1 m,
         # 10 cells, by the end): the mesh-motion fluxes take the grid's motion

@@ -3,7 +3,8 @@
 straight through writing the same checkpoints), on 1 and on 2 ranks, for
 fixed grids, for grids moving over a background with a prescribed motion, for
 a free body re-assembled at every corrector, and for a body held, then
-released, in a translating frame; and a restart that cannot work says why."""
+released, in a translating frame, with k-omega SST on moving grids too;
+and a restart that cannot work says why."""
 import json
 import pathlib
 import shutil
@@ -12,9 +13,11 @@ import unittest
 
 from test_bodies import LIGHT_BODY, OVERSET_BODY
 from test_cli import SOURCE, run
-from test_moving import COARSE_OSCILLATING, OSCILLATING
+from test_moving import COARSE_OSCILLATING, FREESTREAM, OSCILLATING
 
 CASE = SOURCE / "cases/verification/cylinder-re100.yaml"
+# k-omega SST from a weak free stream (nu_t a hundredth of nu).
+SST = "turbulence={model: sst, k: 1.0e-4, omega: 1.0}"
 COARSE = ["grids.cylinder.generator.n_around=32", "grids.cylinder.generator.growth_ratio=1.2"]
 
 
@@ -167,6 +170,36 @@ class MovingRestartTest(unittest.TestCase):
 
     def test_a_grid_moving_over_a_background_on_two_ranks(self):
         self.oscillating(2)
+
+    def sst_oscillating(self, ranks):
+        # k-omega SST on the moving O-grid: k, omega and their old levels
+        # are in the checkpoint; the wall distance is not, and follows from
+        # the restored cells and where the wall is at the restart.
+        flow = self.check(self.without_verification(OSCILLATING),
+                          COARSE_OSCILLATING[1::2] + ["time.steps=16", SST], 16, 7, ranks,
+                          columns=("residual_k", "residual_omega", "revived_cells"))
+        self.assertGreater(flow["max_revived_cells"], 0)
+
+    def test_sst_on_a_grid_moving_over_a_background(self):
+        self.sst_oscillating(None)
+
+    def test_sst_on_a_grid_moving_over_a_background_on_two_ranks(self):
+        self.sst_oscillating(2)
+
+    def test_sst_on_a_turning_grid_over_a_background(self):
+        # The patch of freestream-moving turns: k and omega's gradient
+        # weights turn with its cells, in the run and at the restart.
+        flow = self.check(self.without_verification(FREESTREAM), ["time.steps=12", SST], 12, 5,
+                          columns=("residual_k", "revived_cells"))
+        self.assertNotEqual(flow["motion"]["yaw_deg"], 0.0)
+
+    def test_sst_on_a_free_body_over_a_background(self):
+        # The body's grids move at every corrector, so does its wall.
+        case = self.tmp / "body.yaml"
+        case.write_text(OVERSET_BODY)
+        flow = self.check(case, ["time.steps=12", SST], 12, 5,
+                          columns=("cylinder_z", "residual_k", "residual_omega"))
+        self.assertLess(flow["bodies"][0]["position"][2], -0.01)  # it rose
 
     def free_body(self, ranks):
         case = self.tmp / "body.yaml"

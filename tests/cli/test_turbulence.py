@@ -1,17 +1,23 @@
 """k-omega SST through the command (issue 6): NASA TMR's flat plate with
 resolved walls on a coarse grid in CI (the case's own grid, within 2 % of
 TMR, carries the label `long`: test_turbulence_long), with wall functions
-at a first-cell y+ of 60, the same answer on 1 and 2 ranks, and clear
-errors for what the model cannot take yet."""
+at a first-cell y+ of 60, the same answer on 1 and 2 ranks, clear errors
+for what the model cannot take; and on moving grids: a cylinder
+oscillating over a background, whose wall distance is the distance to
+where the wall now is and whose answer does not depend on the number of
+ranks."""
 import json
+import math
 import pathlib
 import shutil
 import tempfile
 import unittest
 
+from vtkmodules.vtkFiltersCore import vtkCellCenters
 from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
 
-from test_cli import SOURCE, run
+from test_cli import SOURCE, run, tight_linear_tolerances
+from test_moving import COARSE_OSCILLATING, OSCILLATING
 
 FLAT_PLATE = SOURCE / "cases/verification/flat-plate-sst.yaml"
 WALL_FUNCTIONS = {y: SOURCE / f"cases/verification/flat-plate-wallfn-y{y}.yaml" for y in (30, 60, 120)}
@@ -27,16 +33,24 @@ COARSE = ["grids.plate.generator.cells=[48,40,1]",
           "grids.plate.generator.stretching.y.growth_ratio=1.2996"]
 
 
-def cell_arrays(path, names):
-    """The named cell arrays of a .vtu file, as lists."""
+def cell_arrays(path, names, centres=False):
+    """The named cell arrays of a .vtu file, as lists (and under "centre"
+    the cells' vertex averages, if asked)."""
     reader = vtkXMLUnstructuredGridReader()
     reader.SetFileName(str(path))
     reader.Update()
-    data = reader.GetOutput().GetCellData()
+    grid = reader.GetOutput()
+    data = grid.GetCellData()
     out = {}
     for name in names:
         a = data.GetArray(name)
         out[name] = [a.GetValue(i) for i in range(a.GetNumberOfTuples())]
+    if centres:
+        filter = vtkCellCenters()
+        filter.SetInputData(grid)
+        filter.Update()
+        points = filter.GetOutput().GetPoints()
+        out["centre"] = [points.GetPoint(i) for i in range(points.GetNumberOfPoints())]
     return out
 
 
@@ -145,12 +159,86 @@ class FlatPlateTest(unittest.TestCase):
         self.assertEqual(r.returncode, 2, r.stderr)
         self.assertIn("written by a laminar run", r.stderr)
 
-    def test_moving_grids_are_refused_for_now(self):
-        r = run("run", FLAT_PLATE, "--out", self.tmp / "m", *sets(COARSE),
+    def test_a_plate_that_moves_with_its_grid_keeps_its_wall_distance(self):
+        # The lone grid carries its wall along: every distance is the one
+        # of t = 0 (the cells keep theirs without a search).
+        out = self.tmp / "m"
+        r = run("run", FLAT_PLATE, "--out", out, *sets(COARSE),
                 "--set", "time={mode: transient, dt: 0.01, steps: 2}",
                 "--set", "grids.plate.motion={type: constant-velocity, velocity: [0.1, 0, 0]}")
-        self.assertEqual(r.returncode, 2, r.stderr)
-        self.assertIn("turbulence on moving grids is not there yet", r.stderr)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("wall_distance_s_per_update", self.flow(out)["step_cost"])
+
+
+# The moving overset cylinder of test_moving, coarse, with SST from a weak
+# free stream (k 1e-4, omega 1: nu_t 1e-4, a hundredth of nu).
+SST = ["--set", "turbulence={model: sst, k: 1.0e-4, omega: 1.0}"]
+
+
+class MovingSstTest(unittest.TestCase):
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-sst-moving-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    def case(self):
+        text = OSCILLATING.read_text()
+        path = self.tmp / "moving.yaml"
+        path.write_text(text[:text.index("verification:")])
+        return path
+
+    def test_the_wall_distance_is_to_where_the_wall_has_moved(self):
+        # 10 steps of 0.04 s: the cylinder is at x = -A sin(2 pi f t) =
+        # -0.383 m. Every cell's distance (background and O-grid, holes
+        # included) is to that circle, within the facets' sagitta (6e-4 m
+        # at 64 faces around) and the gap between the solver's centroids
+        # and the vertex averages read here (up to 2.4e-3 m: r dtheta^2 / 8
+        # in the O-grid's outer cells); to the cylinder of t = 0 it is
+        # 0.38 m off.
+        out = self.tmp / "d"
+        r = run("run", self.case(), "--out", out, *COARSE_OSCILLATING, *SST,
+                "--set", "time.steps=10", "--set", "output.interval=10")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        arrays = cell_arrays(out / "vtk/overset_10.vtu", ("wall_distance", "k", "omega"),
+                             centres=True)
+        x_now = -0.795775 * math.sin(2 * math.pi * 0.2 * 0.4)
+        worst, stale = 0.0, 0.0
+        for (x, y, _), d in zip(arrays["centre"], arrays["wall_distance"]):
+            worst = max(worst, abs(d - abs(math.hypot(x - x_now, y) - 0.5)))
+            stale = max(stale, abs(d - abs(math.hypot(x, y) - 0.5)))
+        self.assertLess(worst, 4e-3)
+        self.assertGreater(stale, 0.3)
+        self.assertGreater(min(arrays["k"]), 0.0)
+        self.assertGreater(min(arrays["omega"]), 0.0)
+        print(f"wall distance after the motion: {worst:.2e} m from the moved circle at most")
+
+    def test_two_ranks_give_the_one_rank_answer(self):
+        # The O-grid crosses the partition (2 ranks keep their cells of
+        # t = 0); with tight linear tolerances the two histories agree to
+        # round-off, k and omega residuals included.
+        histories = []
+        for ranks in (None, 2):
+            out = self.tmp / f"r{ranks}"
+            r = run("run", self.case(), "--out", out, *COARSE_OSCILLATING, *SST,
+                    "--set", "time.steps=12", *tight_linear_tolerances(), mpi_ranks=ranks)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rows = (out / "history.csv").read_text().splitlines()
+            header = rows[0].split(",")
+            # Linear iterations depend on the partition; wall times vary.
+            keep = [k for k, name in enumerate(header)
+                    if not name.endswith("_s") and not name.startswith("iterations")]
+            histories.append([[float(row.split(",")[k]) for k in keep] for row in rows[1:]])
+            self.assertEqual(self.flow(out)["final_clipped_k_omega"], 0)
+        names = [header[k] for k in keep]
+        self.assertIn("residual_k", names)
+        self.assertEqual(len(histories[0]), 12)
+        for one, two in zip(*histories):
+            for name, a, b in zip(names, one, two):
+                self.assertAlmostEqual(a, b, delta=1e-7 * abs(a) + 1e-12, msg=name)
+
+    def flow(self, out):
+        return json.loads((out / "summary.json").read_text())["flow"]
 
 
 if __name__ == "__main__":
