@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "linalg/PetscSession.hpp"
+#include "mesh/HaloExchange.hpp"
 #include "mesh/Partition.hpp"
 #include "mesh/RigidTransform.hpp"
 #include "turbulence/WallDistance.hpp"
@@ -234,8 +235,11 @@ double GridFlow::grids_moved(const std::vector<RigidTransform>& displacement) {
   for (std::size_t z = 0; z < displacement.size() && !turned; ++z)
     turned = displacement[z].rotation.coeffs() != m_displacement[z].rotation.coeffs();
   m_displacement = displacement;
-  std::vector<Real> distance =
-      m_walls ? m_walls->distance(g.cell_centre, displacement) : m_turbulence->wall_distance();
+  std::vector<Real> distance = m_turbulence->wall_distance();
+  if (m_walls) {
+    distance = m_walls->distance(g.cell_centre, displacement);
+    exchange_halo(m_comm, m_local.halo, distance, 1);
+  }
   m_turbulence->move(g, std::move(distance), turned);
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }

@@ -60,7 +60,8 @@ class GridFlow {
   /// `displacement[z]` is zone z's (component grid's, or the lone grid's)
   /// displacement from t = 0. The turbulence model gets every cell's
   /// distance to the walls where they now are, and its gradient weights
-  /// follow turned cells. Not collective. Returns the seconds it took.
+  /// follow turned cells. Collective (ghosts' distances come from their
+  /// ranks). Returns the seconds it took.
   double grids_moved(const std::vector<RigidTransform>& displacement);
   /// The turbulence model, or null for a laminar case.
   const SstModel* turbulence() const { return m_turbulence.get(); }

@@ -60,7 +60,7 @@ MovingWallDistance::MovingWallDistance(const MeshTopology& topology,
                                        const std::vector<std::int32_t>& zone, std::int32_t n_zones,
                                        const std::vector<Index>& wall_patches,
                                        const Communicator& comm)
-    : m_zone(zone) {
+    : m_n_owned(topology.n_owned_cells), m_zone(zone) {
   if (m_zone.empty())
     m_zone.assign(centres.size(), 0);
   if (m_zone.size() != centres.size())
@@ -116,7 +116,7 @@ std::vector<Real> MovingWallDistance::initial() const {
 
 std::vector<Real> MovingWallDistance::distance(
     const std::vector<Vec3>& centres, const std::vector<RigidTransform>& displacement) const {
-  if (centres.size() != m_zone.size())
+  if (centres.size() != m_zone.size() || m_n_owned > static_cast<Index>(m_zone.size()))
     throw std::logic_error("MovingWallDistance::distance: centres of another mesh");
   const std::size_t n_zones = displacement.size();
   for (const std::int32_t z : m_zone) {
@@ -148,7 +148,7 @@ std::vector<Real> MovingWallDistance::distance(
     for (std::size_t z = 0; z < n_zones; ++z)
       together[z] = same(displacement[z], moved);
     const SurfaceDistance& walls = tree(body);
-    for (std::size_t c = 0; c < centres.size(); ++c) {
+    for (std::size_t c = 0; c < static_cast<std::size_t>(m_n_owned); ++c) {
       Real to_walls = std::numeric_limits<Real>::infinity();
       if (together[static_cast<std::size_t>(m_zone[c])]) {
         for (const std::size_t w : body)

@@ -56,10 +56,12 @@ class MovingWallDistance {
 
   /// Every local cell's distance at t = 0 [m].
   std::vector<Real> initial() const;
-  /// Every local cell's distance [m] with the cells' centres where they are
-  /// now (`centres`) and each zone displaced by `displacement[z]` from t = 0
-  /// (identity for a zone that stays). Not collective: every rank holds all
-  /// the walls.
+  /// Every owned cell's distance [m] with the cells' centres where they are
+  /// now (`centres`, every local cell's) and each zone displaced by
+  /// `displacement[z]` from t = 0 (identity for a zone that stays). Ghosts
+  /// are another rank's owned cells, and moving grids make many (every cell
+  /// a free body can reach): their entries are left infinite, for the
+  /// caller's halo exchange. Not collective: every rank holds all the walls.
   std::vector<Real> distance(const std::vector<Vec3>& centres,
                              const std::vector<RigidTransform>& displacement) const;
   /// Point-to-wall searches the last distance() made (cells times zones it
@@ -67,6 +69,7 @@ class MovingWallDistance {
   std::int64_t last_searches() const { return m_last_searches; }
 
  private:
+  Index m_n_owned = 0;
   std::vector<std::int32_t> m_zone;        // per local cell
   std::vector<std::int32_t> m_wall_zones;  // zones with walls on some rank
   // Per wall zone: its triangles' corners as at t = 0, and every cell's
