@@ -1,7 +1,9 @@
 #pragma once
 // Distance from points to a set of triangles that need not close a solid (a
 // flat plate, the wall patches of several grids): the wall distance of the
-// turbulence models. The CGAL search tree stays inside SurfaceDistance.cpp.
+// turbulence models, which moving grids ask for at every move of a body, so
+// it is a lean bounding-volume hierarchy of its own (a CGAL AABB tree took
+// 5-12 us a query on a submarine's walls).
 
 #include <memory>
 #include <vector>
