@@ -2,7 +2,8 @@
 // receptors or field cells) take k, ω and ν_t from their donors at every
 // time level before any system sees them, and stay positive when the
 // interpolation extrapolates, while the cells that were not holes keep
-// their values; and cells that turn take their gradient weights with them.
+// their values; cells that turn take their gradient weights with them; and
+// the wall law sees the velocity relative to a moving wall.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -179,6 +180,53 @@ TEST(SstMove, TurnedCellsTakeTheirGradientWeightsWithThem) {
   for (std::size_t c = 0; c < 6; ++c)
     // The weights of the unturned cells give other gradients (the test can tell).
     EXPECT_GT(stale_worst, 1e3 * std::max(worst, 1e-12));
+}
+
+// Friction velocity of the y_min wall faces of a box of cells under the
+// automatic wall treatment, with every cell at `fluid` and the wall at `wall`.
+std::vector<Real> friction_velocity(const Vec3& fluid, const Vec3& wall) {
+  const MeshTopology t =
+      test::hex_box(test::linspace(0, 1, 4), test::linspace(0, 0.2, 2), test::linspace(0, 0.1, 1));
+  const LocalMesh mesh =
+      extract_local_mesh(t, compute_geometry(t), std::vector<int>(t.n_cells(), 0), 0);
+  const FvGeometry g = make_fv_geometry(mesh);
+  const Index y_min = mesh.topology.find_patch("y_min");
+  std::vector<TurbulenceBoundary> kinds(g.patches.size(), TurbulenceBoundary::zero_gradient);
+  kinds[y_min] = TurbulenceBoundary::wall;
+  SstOptions o;
+  o.nu = 1e-5;
+  o.inflow_k = 1e-4;
+  o.inflow_omega = 1;
+  o.automatic_wall_treatment = true;
+  const Communicator comm;
+  SstModel model(comm, mesh, g, o, kinds, std::vector<Real>(g.n_cells, 0.05),
+                 [](const FaceMatrix&, std::vector<Real>&, bool) { return 0; });
+  std::array<ScalarField, 3> velocity;
+  for (int i = 0; i < 3; ++i) {
+    velocity[i] = ScalarField::uniform(g, fluid[i]);
+    const Patch& p = g.patches[y_min];
+    for (Index f = p.first_face; f < p.first_face + p.n_faces; ++f)
+      velocity[i].boundary[g.boundary_index(f)] = wall[i];
+  }
+  model.solve(g, velocity, std::vector<Real>(g.n_faces, 0.0), OversetRows{}, 1.0, 0.1,
+              TimeScheme::euler, true, true);
+  const Patch& p = g.patches[y_min];
+  return {model.friction_velocity().begin() + p.first_face,
+          model.friction_velocity().begin() + p.first_face + p.n_faces};
+}
+
+TEST(SstMovingWall, TheWallLawSeesTheVelocityRelativeToTheWall) {
+  // The fluid moving with the wall: no shear. The wall moving through
+  // fluid at rest: the shear of the fluid streaming past a fixed wall.
+  const std::vector<Real> along = friction_velocity(Vec3(2, 0, 0), Vec3(2, 0, 0));
+  const std::vector<Real> through = friction_velocity(Vec3::Zero(), Vec3(-2, 0, 0));
+  const std::vector<Real> fixed = friction_velocity(Vec3(2, 0, 0), Vec3::Zero());
+  ASSERT_EQ(along.size(), 4u);
+  for (std::size_t f = 0; f < along.size(); ++f) {
+    EXPECT_EQ(along[f], 0.0);
+    EXPECT_GT(fixed[f], 0.01);
+    EXPECT_DOUBLE_EQ(through[f], fixed[f]);
+  }
 }
 
 }  // namespace
