@@ -237,6 +237,21 @@ class MovingSstTest(unittest.TestCase):
             for name, a, b in zip(names, one, two):
                 self.assertAlmostEqual(a, b, delta=1e-7 * abs(a) + 1e-12, msg=name)
 
+    def test_the_moving_cylinder_matches_its_translating_frame(self):
+        # 50 steps (2 s) with nu_t ten times nu (k 0.1, omega 1): the wall
+        # forces of the O-grid moving over the background and of both grids
+        # fixed in the frame moving with the cylinder agree to the issue's
+        # 2 % of the force amplitude (8.8e-4 when this was written).
+        out = self.tmp / "frame"
+        r = run("run", OSCILLATING, "--out", out, *COARSE_OSCILLATING, "--set", "time.steps=50",
+                "--set", "verification.analysis_start=0",
+                "--set", "turbulence={model: sst, k: 0.1, omega: 1.0}")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = self.flow(out)
+        self.assertLessEqual(flow["force_rms_error"], 0.02, flow)
+        self.assertEqual(flow["max_orphans"], 0)
+        print(f"SST, moving grids against the translating frame: {flow['force_rms_error']:.1e}")
+
     def flow(self, out):
         return json.loads((out / "summary.json").read_text())["flow"]
 
