@@ -1,6 +1,7 @@
 #include "sim/BodyContact.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 
 #include "core/Error.hpp"
@@ -10,17 +11,26 @@ namespace oversea {
 BodyContact::BodyContact(const std::vector<ComponentGrid>& grids,
                          const std::vector<std::string>& labels) {
   std::vector<const SurfaceMesh*> surfaces;
+  std::vector<std::string> label;  // per surface: its body
   for (std::size_t g = 0; g < grids.size(); ++g) {
     if (!grids[g].body_surface)
       continue;
     m_grid.push_back(g);
-    m_labels.push_back(labels[g]);
+    label.push_back(labels[g]);
     surfaces.push_back(&*grids[g].body_surface);
   }
   for (std::size_t a = 0; a < m_grid.size(); ++a) {
     for (std::size_t b = a + 1; b < m_grid.size(); ++b) {
-      if (m_labels[a] != m_labels[b])
-        m_pairs.emplace_back(a, b);
+      if (label[a] == label[b])
+        continue;
+      auto same = [&](const BodyPair& p) {
+        return (p.first == label[a] && p.second == label[b]) ||
+               (p.first == label[b] && p.second == label[a]);
+      };
+      auto pair = std::find_if(m_pairs.begin(), m_pairs.end(), same);
+      if (pair == m_pairs.end())
+        pair = m_pairs.insert(m_pairs.end(), BodyPair{label[a], label[b], {}});
+      pair->surfaces.emplace_back(a, b);
     }
   }
   if (!m_pairs.empty())
@@ -33,9 +43,13 @@ std::string BodyContact::pair_name(std::size_t k) const {
 
 std::vector<Real> BodyContact::clearances(const std::vector<RigidTransform>& placement) const {
   std::vector<Real> out;
-  for (const auto& [a, b] : m_pairs) {
-    out.push_back(m_clearance->distance(static_cast<int>(a), static_cast<int>(b),
-                                        placement[m_grid[a]], placement[m_grid[b]]));
+  for (const BodyPair& pair : m_pairs) {
+    Real least = std::numeric_limits<Real>::infinity();
+    for (const auto& [a, b] : pair.surfaces) {
+      least = std::min(least, m_clearance->distance(static_cast<int>(a), static_cast<int>(b),
+                                                    placement[m_grid[a]], placement[m_grid[b]]));
+    }
+    out.push_back(least);
   }
   return out;
 }

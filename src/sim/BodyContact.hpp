@@ -3,7 +3,8 @@
 // clearance between every two bodies' surfaces wherever the grids carrying
 // them are placed. A body is a grid with a body surface, named by the free
 // body it belongs to or else by its grid; surfaces of one body (a hull and
-// its sail grid) are not paired.
+// its sail grid) are not paired, and two bodies' clearance is the least over
+// their surfaces (a tanker's keel to the submarine's hull or sail).
 
 #include <string>
 #include <vector>
@@ -25,18 +26,22 @@ class BodyContact {
   /// "a|b" for pair k.
   std::string pair_name(std::size_t k) const;
   /// The two bodies of pair k.
-  const std::string& first(std::size_t k) const { return m_labels[m_pairs[k].first]; }
-  const std::string& second(std::size_t k) const { return m_labels[m_pairs[k].second]; }
-  /// Each pair's clearance [m] with grid g placed by `placement[g]`.
+  const std::string& first(std::size_t k) const { return m_pairs[k].first; }
+  const std::string& second(std::size_t k) const { return m_pairs[k].second; }
+  /// Each pair's clearance [m], the least between any surface of one and any
+  /// of the other, with grid g placed by `placement[g]`.
   std::vector<Real> clearances(const std::vector<RigidTransform>& placement) const;
   /// Throws InputError naming the first pair closer than `limit` [m] with
   /// the grids so placed (bodies that start in contact).
   void require_apart(const std::vector<RigidTransform>& placement, Real limit) const;
 
  private:
-  std::vector<std::size_t> m_grid;                           // per surface: its grid
-  std::vector<std::string> m_labels;                         // per surface: its body
-  std::vector<std::pair<std::size_t, std::size_t>> m_pairs;  // surfaces
+  struct BodyPair {
+    std::string first, second;
+    std::vector<std::pair<std::size_t, std::size_t>> surfaces;
+  };
+  std::vector<std::size_t> m_grid;  // per surface: its grid
+  std::vector<BodyPair> m_pairs;
   std::unique_ptr<BodyClearance> m_clearance;
 };
 

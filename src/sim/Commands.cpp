@@ -52,17 +52,10 @@ const char* mode_name(Mode m) {
 // the smallest.
 Real report_clearances(const BodyContact& contact, const std::vector<RigidTransform>& placement,
                        Json& summary, Log& log) {
-  const std::vector<Real> c = contact.clearances(placement);
-  std::vector<std::pair<std::string, Real>> closest;  // per pair of bodies, first seen first
-  for (std::size_t k = 0; k < c.size(); ++k) {
-    const std::string name = contact.first(k) + " to " + contact.second(k);
-    auto found = std::find_if(closest.begin(), closest.end(),
-                              [&](const auto& p) { return p.first == name; });
-    if (found == closest.end())
-      closest.emplace_back(name, c[k]);
-    else
-      found->second = std::min(found->second, c[k]);
-  }
+  const std::vector<Real> c = contact.clearances(placement);  // per pair of bodies
+  std::vector<std::pair<std::string, Real>> closest;
+  for (std::size_t k = 0; k < c.size(); ++k)
+    closest.emplace_back(contact.first(k) + " to " + contact.second(k), c[k]);
   Json pairs = Json::array();
   Real smallest = std::numeric_limits<Real>::infinity();
   for (const auto& [name, clearance] : closest) {
