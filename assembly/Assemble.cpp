@@ -370,8 +370,9 @@ class Assembler {
   // grid (`direct`). Failing both, the cells (receptors or holes) of other
   // grids containing its centre, best-ranked first, go to `others`: the
   // field cells around one of them will make the stencil.
-  CellRef choose_donor(int g, Index c, std::vector<CellRef>& others) const {
+  CellRef choose_donor(int g, Index c, std::vector<CellRef>& others, bool& near) const {
     others.clear();
+    near = false;
     const GridWork& w = m_work[g];
     const CellRef first = w.best[c];
     if (first.valid() && m_work[first.grid].status[first.cell] == CellStatus::field)
@@ -390,6 +391,28 @@ class Assembler {
       } else if (!best_field.valid() ||
                  ranks_above(h, d, best_field.grid, static_cast<Index>(best_field.cell))) {
         best_field = CellRef{h, d};
+      }
+    }
+    if (!best_field.valid() && others.empty()) {
+      // No grid contains the centre. A cell centre can lie in the sliver
+      // between a grid's wall faces (warped quadrilaterals, split about
+      // their centres) and its body's triangulation (split along a
+      // diagonal): outside the body, so not a hole, and outside the grid.
+      // A cell it lies just outside of is then its containing cell.
+      near = true;
+      for (int h = 0; h < n_grids(); ++h) {
+        const GridWork& o = m_work[h];
+        if (h == g || !o.box.contains(w.centre[c]))
+          continue;
+        const Index d = o.locator->locate_near(o.inverse.apply_to_point(w.centre[c]), k_near_slack);
+        if (d < 0)
+          continue;
+        if (o.status[d] != CellStatus::field) {
+          others.push_back(CellRef{h, d});
+        } else if (!best_field.valid() ||
+                   ranks_above(h, d, best_field.grid, static_cast<Index>(best_field.cell))) {
+          best_field = CellRef{h, d};
+        }
       }
     }
     if (!best_field.valid()) {  // only then are `others` used
@@ -462,6 +485,11 @@ class Assembler {
   // Farther field cells would not resolve the receptor's neighbourhood.
   int indirect_layers() const { return m_options.fringe_layers + 2; }
 
+  // How far outside a cell (barycentric, of its size) a centre that no cell
+  // contains may lie and still take it: the sliver of a warped wall face is
+  // a small fraction of its cell's height.
+  static constexpr Real k_near_slack = 0.05;
+
   OversetConnectivity interpolate() {
     OversetConnectivity out;
     out.status.resize(n_grids());
@@ -483,7 +511,8 @@ class Assembler {
       for (Index c = 0; c < w.n_cells(); ++c) {
         if (w.status[c] != CellStatus::receptor)
           continue;
-        CellRef donor = choose_donor(g, c, others);
+        bool near = false;
+        CellRef donor = choose_donor(g, c, others, near);
         const bool direct = donor.valid();
         if (!direct)
           donor = indirect_donor(g, c, others, around, scratch);
@@ -554,6 +583,8 @@ class Assembler {
           out.indirect_donor_cases.push_back(static_cast<Index>(out.receptors.size()));
           ++s.n_indirect_donor;
         }
+        if (near)
+          ++s.n_near_donor;
         if (method == InterpolationMethod::inverse_distance)
           ++s.n_inverse_distance;
         out.receptors.push_back(CellRef{g, c});

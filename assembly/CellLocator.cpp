@@ -30,6 +30,7 @@ CellLocator::CellLocator(const MeshTopology& t, const MeshGeometry& g)
     const Vec3 pad = 1e-9 * (m_cell_max[c] - m_cell_min[c]) + Vec3::Constant(1e-300);
     m_cell_min[c] -= pad;
     m_cell_max[c] += pad;
+    m_largest_cell = std::max(m_largest_cell, (m_cell_max[c] - m_cell_min[c]).maxCoeff());
   }
 
   std::vector<Index> count(n + 1, 0);
@@ -134,6 +135,36 @@ Index CellLocator::locate(const Vec3& p, Index hint) const {
     } else {
       stack[top++] = node.first;
       stack[top++] = node.first + 1;
+    }
+  }
+  return -1;
+}
+
+Index CellLocator::locate_near(const Vec3& p, Real slack) const {
+  if (m_nodes.empty())
+    return -1;
+  // Boxes widened by the slack of the largest cell, then each cell's own.
+  const Real margin = slack * m_largest_cell;
+  auto outside = [&](const Vec3& lo, const Vec3& hi, Real pad) {
+    return (p.array() < lo.array() - pad).any() || (p.array() > hi.array() + pad).any();
+  };
+  std::vector<Index> stack{0};
+  while (!stack.empty()) {
+    const Node& node = m_nodes[stack.back()];
+    stack.pop_back();
+    if (outside(node.min, node.max, margin))
+      continue;
+    if (node.count == 0) {
+      stack.push_back(node.first);
+      stack.push_back(node.first + 1);
+      continue;
+    }
+    for (Index i = node.first; i < node.first + node.count; ++i) {
+      const Index c = m_order[i];
+      const Real pad = slack * (m_cell_max[c] - m_cell_min[c]).maxCoeff();
+      if (!outside(m_cell_min[c], m_cell_max[c], pad) &&
+          point_in_cell(*m_topology, *m_geometry, c, p, slack))
+        return c;
     }
   }
   return -1;

@@ -23,6 +23,12 @@ class CellLocator {
   /// it and its face neighbours are tried first (the previous donor after a
   /// small motion, or the donor of the cell searched just before).
   Index locate(const Vec3& point, Index hint = -1) const;
+  /// Cell that `point` lies in or just outside: within `slack` of the cell's
+  /// size beyond its faces (barycentric, e.g. 0.05), or −1. Slower than
+  /// locate(); for points that no cell contains, such as a cell centre in
+  /// the sliver between a grid's warped wall faces and its body's
+  /// triangulation, which is outside both.
+  Index locate_near(const Vec3& point, Real slack) const;
   /// True when `point` lies in the grid's bounding box.
   bool in_bounds(const Vec3& point) const;
   /// Face neighbours of `cell` (internal faces only).
@@ -46,6 +52,7 @@ class CellLocator {
   const MeshTopology* m_topology;
   const MeshGeometry* m_geometry;
   std::vector<Vec3> m_cell_min, m_cell_max;  // per cell, slightly inflated
+  Real m_largest_cell = 0;                   // largest cell box's longest side
   std::vector<Index> m_order;                // cells in leaf order
   std::vector<Node> m_nodes;
   std::vector<Index> m_neighbour_offsets, m_neighbours;

@@ -21,6 +21,10 @@ struct GridStatistics {
   /// Receptors whose centre lies in no field cell of another grid, interpolated
   /// from the field cells around the receptor or hole cell containing it.
   Index n_indirect_donor = 0;
+  /// Receptors whose centre lies in no cell of another grid but just outside
+  /// one (within a few per cent of its size): in the sliver between that
+  /// grid's warped wall faces and its body's triangulation, outside both.
+  Index n_near_donor = 0;
   /// Volume of this grid's non-hole cells whose centre lies in a non-hole cell
   /// of another grid: the region two grids both carry [m³].
   Real overlap_volume = 0;

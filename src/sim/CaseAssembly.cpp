@@ -58,6 +58,8 @@ std::unique_ptr<CaseAssembly> assemble_case(const std::vector<ComponentGrid>& gr
       line << "; " << s.n_inverse_distance << " receptors with inverse-distance weights";
     if (s.n_indirect_donor > 0)
       line << "; " << s.n_indirect_donor << " receptors from field cells around a non-field cell";
+    if (s.n_near_donor > 0)
+      line << "; " << s.n_near_donor << " receptors just outside another grid's wall cells";
     log.info(line.str());
   }
   log.info("assembly: " + std::to_string(a->connectivity.n_receptors()) + " receptors, " +
@@ -94,6 +96,7 @@ Json assembly_json(const CaseAssembly& assembly) {
     g["orphan"] = static_cast<long long>(s.n_orphan);
     g["inverse_distance"] = static_cast<long long>(s.n_inverse_distance);
     g["indirect_donor"] = static_cast<long long>(s.n_indirect_donor);
+    g["near_donor"] = static_cast<long long>(s.n_near_donor);
     g["overlap_volume"] = s.overlap_volume;
     g["seconds"] = s.seconds;
     grids.push_back(g);

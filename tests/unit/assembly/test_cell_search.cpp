@@ -47,6 +47,21 @@ Real linear(const Vec3& x) {
   return 1.5 + 0.7 * x.x() - 0.3 * x.y() + 0.2 * x.z();
 }
 
+TEST(CellLocator, NearSearchTakesPointsJustOutsideTheGrid) {
+  // Cells of 0.5 x 0.4 x 0.2: a point 1 % of a cell's height below the
+  // bottom face is in no cell, but just outside cell (i, j, 0).
+  const auto g = test::box_grid(Vec3(-1, -2, 0), Vec3(3, 2, 1), 8, 10, 5);
+  const CellLocator locator(g->topology, g->geometry);
+  const Vec3 below(-1 + 0.5 * 2.5, -2 + 0.4 * 6.5, -0.002);
+  EXPECT_EQ(locator.locate(below), -1);
+  EXPECT_EQ(locator.locate_near(below, 0.05), 6 * 8 + 2);
+  // Inside, it is the containing cell; far outside (half a cell), none.
+  const Vec3 inside(-1 + 0.5 * 5.5, -2 + 0.4 * 1.5, 0.2 * 3.5);
+  EXPECT_EQ(locator.locate_near(inside, 0.05), (3 * 10 + 1) * 8 + 5);
+  EXPECT_EQ(locator.locate_near(Vec3(0.25, 0.0, -0.1), 0.05), -1);
+  EXPECT_EQ(locator.locate_near(Vec3(3.25, 0.0, 0.5), 0.05), -1);
+}
+
 TEST(InterpolationWeights, LinearFitReproducesLinearFieldsIn3D) {
   const std::vector<Vec3> stencil = {{0.1, 0.1, 0.1}, {1.1, 0, 0}, {-0.9, 0.1, 0.2}, {0, 1, 0},
                                      {0.1, -1, 0.1},  {0, 0.1, 1}, {0.2, 0, -1}};
