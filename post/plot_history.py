@@ -3,7 +3,10 @@
 
 Reads history.csv and writes plots/forces.png: the force on every wall patch
 (pressure + viscous, x and y) against time, and the normalised residuals and
-continuity error on a log scale.
+continuity error on a log scale. A run with free or held bodies
+(`bodies:`) also gets plots/body_loads.png: each body's axial and vertical
+force and pitching moment in body axes (X, Z, M), and the clearance between
+every two bodies.
 
 usage: plot_history.py OUTPUT_DIR
 """
@@ -52,7 +55,37 @@ def main():
     os.makedirs(os.path.join(out, "plots"), exist_ok=True)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "plots", "forces.png"), dpi=110)
+    plot_body_loads(out, rows, t)
     return 0
+
+
+def plot_body_loads(out, rows, t):
+    """plots/body_loads.png when history.csv has bodies' loads (columns <body>_X, _Z, _M)."""
+    bodies = [k[:-2] for k in rows[0] if k.endswith("_M") and k[:-2] + "_Z" in rows[0]]
+    if not bodies:
+        return
+    clearances = [k for k in rows[0] if k.startswith("clearance_")]
+    panels = 3 + (1 if clearances else 0)
+    fig, axes = plt.subplots(panels, 1, figsize=(9, 2.4 * panels), sharex=True)
+    for ax, (suffix, label) in zip(axes, (("X", "axial force X [N]"), ("Z", "vertical force Z [N]\n(body axes, +down)"),
+                                          ("M", "pitching moment M [N m]\n(+bow up)"))):
+        for b in bodies:
+            ax.plot(t, [float(r[f"{b}_{suffix}"]) for r in rows], label=b)
+        ax.set_ylabel(label)
+        ax.grid(True, alpha=0.3)
+        ax.axhline(0.0, color="k", lw=0.5)
+    axes[0].legend(loc="best", fontsize=8)
+    if clearances:
+        for k in clearances:
+            axes[-1].plot(t, [float(r[k]) for r in rows], label=k[len("clearance_"):].replace("|", " to "))
+        axes[-1].set_ylabel("clearance [m]")
+        axes[-1].set_yscale("log")
+        axes[-1].grid(True, which="both", alpha=0.3)
+        axes[-1].legend(loc="best", fontsize=8)
+    axes[-1].set_xlabel("time [s]")
+    fig.suptitle(os.path.basename(os.path.normpath(out)) + ": loads on the bodies")
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "plots", "body_loads.png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -296,13 +296,34 @@ class CliTest(unittest.TestCase):
         self.assertGreater(s["cells_total"], 0)
         self.assertTrue((out / "vtk" / "grids.pvd").exists())
         self.assertTrue((out / "vtk" / "overset_flow.pvd").exists())
-        self.assertTrue((out / "plots" / "mesh_quality.png").stat().st_size > 10000)
-        self.assertTrue((out / "plots" / "forces.png").stat().st_size > 10000)
-        # The demo is the overset cylinder: it must shed (its coarse grids put
-        # St within a few per cent of 0.164; the accuracy checks are elsewhere).
-        self.assertEqual(s["assembly"]["orphans"], 0)
-        self.assertGreaterEqual(s["flow"]["shedding_periods"], 5)
-        self.assertTrue(0.14 < s["flow"]["strouhal"] < 0.19, s["flow"]["strouhal"])
+        for png in ("mesh_quality.png", "forces.png", "body_loads.png"):
+            self.assertTrue((out / "plots" / png).stat().st_size > 10000, png)
+        # The demo is a tanker overtaking a held submarine: every position of
+        # the moving grid assembles, and the bodies come as close as placed.
+        flow = s["flow"]
+        self.assertEqual(flow["max_orphans"], 0)
+        self.assertAlmostEqual(flow["min_clearance"][0]["clearance"], 4.0, delta=0.01)
+        # The shape of the interaction, with bounds from the physics, not
+        # from this run: the half submarine's peak vertical force while the
+        # tanker passes is a fraction of a per cent of its buoyancy (the
+        # study's P-runs: 0.3-0.5 %, whole body), far larger than with the
+        # tanker far ahead; the axial force peaks at several times the drag.
+        import csv
+        with open(out / "history.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        volume = flow["bodies"][0]["mass_properties"]["volume"]
+        buoyancy = 1025.0 * 9.81 * volume
+        passing = [row for row in rows if float(row["time"]) > 10]  # after the start's transient
+        far = rows[-10:]
+        self.assertGreater(float(far[0]["clearance_tanker|submarine"]), 70.0)  # a boat length
+        peak_z = max(abs(float(row["submarine_Z"])) for row in passing)
+        far_z = max(abs(float(row["submarine_Z"])) for row in far)
+        self.assertTrue(0.001 < 2 * peak_z / buoyancy < 0.02, 2 * peak_z / buoyancy)
+        self.assertLess(far_z, 0.2 * peak_z)
+        drag = sum(float(row["submarine_X"]) for row in far) / len(far)
+        self.assertLess(drag, 0.0)  # the stream from ahead pushes it aft
+        peak_x = max(abs(float(row["submarine_X"])) for row in passing)
+        self.assertTrue(2.0 < peak_x / abs(drag) < 15.0, peak_x / abs(drag))
 
 
 if __name__ == "__main__":

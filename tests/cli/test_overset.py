@@ -125,6 +125,35 @@ class OversetTest(unittest.TestCase):
         summary = json.loads((out / "summary.json").read_text())
         self.assertEqual(summary["orphans_total"], 0)
 
+    def test_a_cell_in_the_sliver_of_a_warped_wall_takes_that_wall_cell(self):
+        # The demo's tanker with its bow 16 m ahead of the submarine's
+        # midlength: one background cell's centre lies 0.6 mm outside the
+        # tanker grid's first wall cell, in the sliver between its warped
+        # wall faces and the hull's triangulation (so neither a hole nor in
+        # any cell). It was an orphan; it now takes that wall cell.
+        out = self.tmp / "sliver"
+        r = run("mesh", SOURCE / "cases/demo.yaml", "--out", out, "--set", "output.vtk=false",
+                "--set", "grids.tanker.transform.translation=[16.0,0.0,0.0]")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        summary = json.loads((out / "summary.json").read_text())
+        self.assertEqual(summary["orphans_total"], 0)
+        by_name = {g["name"]: g for g in summary["assembly"]["grids"]}
+        self.assertEqual(by_name["background"]["near_donor"], 1)
+        self.assertEqual(by_name["tanker"]["near_donor"], 0)
+
+    def test_coarse_overset_cylinder_sheds(self):
+        # Shedding starts and settles on an O-grid over a coarse background
+        # (its grids put St within a few per cent of 0.164; the accuracy
+        # checks are in test_flow_long).
+        out = self.tmp / "shedding"
+        r = run("run", SOURCE / "cases/verification/cylinder-re100-overset-coarse.yaml", "--out", out,
+                "--set", "output.vtk=false")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        s = json.loads((out / "summary.json").read_text())
+        self.assertEqual(s["assembly"]["orphans"], 0)
+        self.assertGreaterEqual(s["flow"]["shedding_periods"], 5)
+        self.assertTrue(0.14 < s["flow"]["strouhal"] < 0.19, s["flow"]["strouhal"])
+
     def test_body_key_needs_a_grid_that_wraps_a_body(self):
         r = run("check", SOURCE / "cases/interaction/overtaking-static.yaml",
                 "--set", "grids.background.body=submarine")
