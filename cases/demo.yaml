@@ -14,8 +14,9 @@
 #
 # Coarse on purpose (57 000 cells, y+ in the thousands) and first-order
 # upwind: the grids' worst cells (83-86 deg non-orthogonal at the tanker's
-# bow pole and the sail's tip) made the second-order schemes diverge after
-# 70-85 s (linear-upwind, high-resolution). So read it for the shape of the
+# bow pole and the sail's tip) made the second-order schemes diverge there
+# (linear-upwind at t = 34 s, and at 72 s with dt 0.5 s; the bounded
+# high-resolution scheme at 85 s). So read it for the shape of the
 # interaction, not its digits: the held submarine is pushed down ahead of
 # the bow, sucked up and pitched bow-down as the bow passes, sucked up and
 # pitched bow-up as the stern passes; its axial force peaks at several times
