@@ -378,33 +378,14 @@ class Assembler {
     if (first.valid() && m_work[first.grid].status[first.cell] == CellStatus::field)
       return first;
     CellRef best_field;
-    for (int h = 0; h < n_grids(); ++h) {
-      const GridWork& o = m_work[h];
-      if (h == g || !o.box.contains(w.centre[c]))
-        continue;
-      const Index hint = first.grid == h ? static_cast<Index>(first.cell) : -1;
-      const Index d = o.locator->locate(o.inverse.apply_to_point(w.centre[c]), hint);
-      if (d < 0)
-        continue;
-      if (o.status[d] != CellStatus::field) {
-        others.push_back(CellRef{h, d});
-      } else if (!best_field.valid() ||
-                 ranks_above(h, d, best_field.grid, static_cast<Index>(best_field.cell))) {
-        best_field = CellRef{h, d};
-      }
-    }
-    if (!best_field.valid() && others.empty()) {
-      // No grid contains the centre. A cell centre can lie in the sliver
-      // between a grid's wall faces (warped quadrilaterals, split about
-      // their centres) and its body's triangulation (split along a
-      // diagonal): outside the body, so not a hole, and outside the grid.
-      // A cell it lies just outside of is then its containing cell.
-      near = true;
+    // Each other grid's cell that `locate` finds for the centre: the best
+    // field cell, or a candidate in `others`.
+    auto search = [&](auto&& locate) {
       for (int h = 0; h < n_grids(); ++h) {
         const GridWork& o = m_work[h];
         if (h == g || !o.box.contains(w.centre[c]))
           continue;
-        const Index d = o.locator->locate_near(o.inverse.apply_to_point(w.centre[c]), k_near_slack);
+        const Index d = locate(h, o.inverse.apply_to_point(w.centre[c]));
         if (d < 0)
           continue;
         if (o.status[d] != CellStatus::field) {
@@ -414,6 +395,20 @@ class Assembler {
           best_field = CellRef{h, d};
         }
       }
+    };
+    search([&](int h, const Vec3& at) {
+      const Index hint = first.grid == h ? static_cast<Index>(first.cell) : -1;
+      return m_work[h].locator->locate(at, hint);
+    });
+    if (!best_field.valid() && others.empty()) {
+      // No grid contains the centre. A cell centre can lie in the sliver
+      // between a grid's wall faces (warped quadrilaterals, split about
+      // their centres) and its body's triangulation (split along a
+      // diagonal): outside the body, so not a hole, and outside the grid.
+      // A cell it lies just outside of is then its containing cell.
+      near = true;
+      search(
+          [&](int h, const Vec3& at) { return m_work[h].locator->locate_near(at, k_near_slack); });
     }
     if (!best_field.valid()) {  // only then are `others` used
       std::sort(others.begin(), others.end(), [&](const CellRef& a, const CellRef& b) {

@@ -53,12 +53,11 @@ const char* mode_name(Mode m) {
 Real report_clearances(const BodyContact& contact, const std::vector<RigidTransform>& placement,
                        Json& summary, Log& log) {
   const std::vector<Real> c = contact.clearances(placement);  // per pair of bodies
-  std::vector<std::pair<std::string, Real>> closest;
-  for (std::size_t k = 0; k < c.size(); ++k)
-    closest.emplace_back(contact.first(k) + " to " + contact.second(k), c[k]);
   Json pairs = Json::array();
   Real smallest = std::numeric_limits<Real>::infinity();
-  for (const auto& [name, clearance] : closest) {
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const std::string name = contact.first(k) + " to " + contact.second(k);
+    const Real clearance = c[k];
     std::ostringstream line;
     line.precision(6);
     line << "clearance " << name << ": " << clearance

@@ -10,6 +10,7 @@
 #include "mesh/MeshBuilder.hpp"
 #include "mesh/Partition.hpp"
 #include "support/HexBox.hpp"
+#include "support/OneRankMesh.hpp"
 
 namespace oversea {
 namespace {
@@ -122,8 +123,7 @@ TEST(Operators, CorrectedDiffusionOfLinearFieldIsZeroOnShearedGridsIncludingWall
   };
   const MeshTopology t = test::hex_box(test::linspace(0, 1, 6), test::linspace(0, 1, 5),
                                        test::linspace(0, 1, 4), bend);
-  const LocalMesh mesh =
-      extract_local_mesh(t, compute_geometry(t), std::vector<int>(t.n_cells(), 0), 0);
+  const LocalMesh mesh = test::one_rank_mesh(t);
   const FvGeometry g = make_fv_geometry(mesh);
   const Vec3 slope(0.7, -1.3, 2.1);
   auto f = [&](const Vec3& x) { return 3.0 + slope.dot(x); };

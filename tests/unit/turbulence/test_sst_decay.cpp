@@ -13,6 +13,7 @@
 #include "fv/FvGeometry.hpp"
 #include "mesh/MeshGeometry.hpp"
 #include "support/HexBox.hpp"
+#include "support/OneRankMesh.hpp"
 #include "turbulence/SstModel.hpp"
 
 namespace oversea {
@@ -21,7 +22,7 @@ namespace {
 LocalMesh cube() {
   const MeshTopology t =
       test::hex_box(test::linspace(0, 1, 3), test::linspace(0, 1, 3), test::linspace(0, 1, 3));
-  return extract_local_mesh(t, compute_geometry(t), std::vector<int>(t.n_cells(), 0), 0);
+  return test::one_rank_mesh(t);
 }
 
 // Gauss–Seidel to round-off: the systems here are tiny and diagonally dominant.

@@ -17,6 +17,7 @@
 #include "mesh/MeshGeometry.hpp"
 #include "mesh/RigidTransform.hpp"
 #include "support/HexBox.hpp"
+#include "support/OneRankMesh.hpp"
 #include "turbulence/SstModel.hpp"
 
 namespace oversea {
@@ -25,7 +26,7 @@ namespace {
 LocalMesh row_of_cells() {
   const MeshTopology t =
       test::hex_box(test::linspace(0, 4, 4), test::linspace(0, 1, 1), test::linspace(0, 1, 1));
-  return extract_local_mesh(t, compute_geometry(t), std::vector<int>(t.n_cells(), 0), 0);
+  return test::one_rank_mesh(t);
 }
 
 // The nine levels SstModel::write_checkpoint writes, by name.
@@ -187,8 +188,7 @@ TEST(SstMove, TurnedCellsTakeTheirGradientWeightsWithThem) {
 std::vector<Real> friction_velocity(const Vec3& fluid, const Vec3& wall) {
   const MeshTopology t =
       test::hex_box(test::linspace(0, 1, 4), test::linspace(0, 0.2, 2), test::linspace(0, 0.1, 1));
-  const LocalMesh mesh =
-      extract_local_mesh(t, compute_geometry(t), std::vector<int>(t.n_cells(), 0), 0);
+  const LocalMesh mesh = test::one_rank_mesh(t);
   const FvGeometry g = make_fv_geometry(mesh);
   const Index y_min = mesh.topology.find_patch("y_min");
   std::vector<TurbulenceBoundary> kinds(g.patches.size(), TurbulenceBoundary::zero_gradient);
