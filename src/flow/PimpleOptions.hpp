@@ -22,6 +22,11 @@ struct PimpleOptions {
   /// SIMPLEC: V/(A + Σ a_N) in the pressure equation instead of V/A; needed
   /// for converging outer iterations when the time term does not dominate.
   bool consistent = false;
+  /// Convection with the cell's net outflow taken off its diagonal, u·∇u
+  /// rather than ∇·(φu): the same once the fluxes conserve mass, and a
+  /// diagonally dominant momentum matrix before they do (an impulsive start
+  /// against a wall, cells just uncovered by a moving body).
+  bool bounded_convection = true;
   Real velocity_relaxation = 1.0;  ///< implicit, on the momentum matrix
   Real pressure_relaxation = 1.0;  ///< explicit, on p after each outer iteration
   Real outer_tolerance = 1e-6;     ///< stop outer iterations when all residuals are below it

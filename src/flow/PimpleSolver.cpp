@@ -512,6 +512,8 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     if (transient)
       add_time_derivative(g, dt, scheme, m_old[i], m_old_old[i], m);
     add_convection(g, relative_flux, m_options.convection, u, grad_u, m);
+    if (m_options.bounded_convection)
+      subtract_net_outflow(g, relative_flux, m);
     add_diffusion(g, nu, u, grad_u, m);
     if (m_body_force) {
       for (Index c = 0; c < n; ++c)
@@ -563,11 +565,9 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     // V/(A + Σ a_N) turned negative: the pressure equation lost its sign
     // and no solver converged (a submarine's cold start failed above
     // Δt = 0.01 s, and ran at 0.2 s once warm).
-    for (Index f = 0; f < g.n_faces; ++f) {
-      row_sum[g.owner[f]] -= relative_flux[f];
-      if (f < g.n_internal_faces && g.neighbour[f] < n)
-        row_sum[g.neighbour[f]] += relative_flux[f];
-    }
+    // (Bounded convection has taken it off the diagonal already.)
+    if (!m_options.bounded_convection)
+      subtract_net_outflow(g, relative_flux, row_sum);
     for (Index c = 0; c < n; ++c) {
       r_a_simple[c] = g.volume[c] / momentum[0].diagonal[c];
       // Without a time term or relaxation the sum can still vanish: SIMPLE.

@@ -107,6 +107,16 @@ void add_convection(const FvGeometry& g, const std::vector<Real>& flux, Convecti
   }
 }
 
+void subtract_net_outflow(const FvGeometry& g, const std::vector<Real>& flux,
+                          std::vector<Real>& diagonal) {
+  const Index n = g.n_owned_cells;
+  for (Index f = 0; f < g.n_faces; ++f) {
+    diagonal[g.owner[f]] -= flux[f];
+    if (f < g.n_internal_faces && g.neighbour[f] < n)
+      diagonal[g.neighbour[f]] += flux[f];
+  }
+}
+
 Real time_diagonal_factor(Real dt, TimeScheme scheme) {
   return scheme == TimeScheme::euler ? 1.0 / dt : 1.5 / dt;
 }

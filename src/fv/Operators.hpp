@@ -43,6 +43,17 @@ void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const Sc
 void add_convection(const FvGeometry& g, const std::vector<Real>& flux, ConvectionScheme scheme,
                     const ScalarField& phi, const std::vector<Vec3>& grad, FaceMatrix& m);
 
+/// Takes each owned cell's net outflow Σ_f F_f (internal and boundary faces)
+/// off `diagonal`, so that ∇·(F φ) becomes ∇·(F φ) − φ ∇·F, the advective
+/// form: the diagonal then equals the sum of the inflows however far the
+/// fluxes are from conserving mass, and nothing changes once they do.
+void subtract_net_outflow(const FvGeometry& g, const std::vector<Real>& flux,
+                          std::vector<Real>& diagonal);
+inline void subtract_net_outflow(const FvGeometry& g, const std::vector<Real>& flux,
+                                 FaceMatrix& m) {
+  subtract_net_outflow(g, flux, m.diagonal);
+}
+
 /// ∂φ/∂t with step dt: Euler (φ − φ⁰)/Δt or BDF2 (3φ − 4φ⁰ + φ⁻¹)/(2Δt),
 /// times the cell volume. `old_old` is ignored by Euler.
 void add_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,

@@ -120,6 +120,7 @@ FlowCase read_flow_case(const CaseSection& root) {
         "non_orthogonal_correctors", p.non_orthogonal_correctors, Range::non_negative());
     p.momentum_predictor = s->optional<bool>("momentum_predictor", p.momentum_predictor);
     p.consistent = s->optional<bool>("consistent", !p.steady);
+    p.bounded_convection = s->optional<bool>("bounded_convection", p.bounded_convection);
     const Real default_u = p.steady ? 0.7 : 1.0;
     const Real default_p = p.steady ? 0.3 : 1.0;
     p.velocity_relaxation =

@@ -162,6 +162,51 @@ TEST(Operators, ConvectionOfConstantWithDivergenceFreeFluxIsZero) {
   }
 }
 
+TEST(Operators, BoundedConvectionIsAdvectiveWhateverTheFluxDivergence) {
+  // Random face fluxes conserve nothing. Taking the net outflow off the
+  // diagonal leaves u·∇φ: a constant is carried without residual, and each
+  // row's diagonal is the sum of its inflows (zero-gradient boundaries).
+  const LocalMesh mesh = box(4, 3, 3, 0.25);
+  const FvGeometry g = make_fv_geometry(mesh);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<Real> u(-1.0, 1.0);
+  std::vector<Real> flux(g.n_faces);
+  for (Real& f : flux)
+    f = u(rng);
+  const ScalarField phi = field_of(
+      g, [](const Vec3&) { return 2.5; }, BcKind::fixed_gradient);  // zero gradient
+  FaceMatrix plain(g.n_owned_cells, g.n_internal_faces);
+  add_convection(g, flux, ConvectionScheme::upwind, phi, {}, plain);
+  FaceMatrix bounded = plain;
+  subtract_net_outflow(g, flux, bounded);
+  const auto r_plain = residual(g, plain, phi.cells);
+  const auto r = residual(g, bounded, phi.cells);
+  std::vector<Real> inflow(g.n_owned_cells, 0.0);
+  for (Index f = 0; f < g.n_internal_faces; ++f) {
+    inflow[g.owner[f]] -= bounded.upper[f];
+    inflow[g.neighbour[f]] -= bounded.lower[f];
+  }
+  Real worst_plain = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    EXPECT_NEAR(r[c], 0.0, 1e-12) << c;
+    EXPECT_NEAR(bounded.diagonal[c], inflow[c], 1e-12) << c;
+    EXPECT_GE(bounded.diagonal[c], 0.0) << c;
+    worst_plain = std::max(worst_plain, std::abs(r_plain[c]));
+  }
+  EXPECT_GT(worst_plain, 0.1);  // ∇·(Fφ) of a constant is 2.5 × the divergence
+
+  // A divergence-free flux: nothing changes.
+  const Vec3 uniform(0.4, -0.7, 0.2);
+  for (Index f = 0; f < g.n_faces; ++f)
+    flux[f] = uniform.dot(g.area[f]);
+  FaceMatrix conserving(g.n_owned_cells, g.n_internal_faces);
+  add_convection(g, flux, ConvectionScheme::upwind, phi, {}, conserving);
+  FaceMatrix same = conserving;
+  subtract_net_outflow(g, flux, same);
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    EXPECT_NEAR(same.diagonal[c], conserving.diagonal[c], 1e-14) << c;
+}
+
 TEST(Operators, LinearUpwindConvectionIsExactForLinearFields) {
   // With exact gradients, linear upwind reconstructs a linear field exactly at
   // face centroids, so Σ F φ_f equals ∫∇·(uφ) = V u·∇φ for uniform u, on any
