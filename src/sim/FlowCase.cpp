@@ -206,6 +206,15 @@ FlowCase read_flow_case(const CaseSection& root) {
       spec.speed = v->required<double>("speed", Range::positive());
       spec.area = v->required<double>("area", Range::positive());
       spec.reference_ct = v->optional<double>("reference_ct", 0.0, Range::non_negative());
+      // The hull's length gives Re and the ITTC-1957 line; a form factor
+      // (1 + k) turns the line into a prediction of C_T.
+      spec.length = v->optional<double>("length", 0.0, Range::non_negative());
+      spec.form_factor = v->optional<double>("form_factor", 0.0, Range::non_negative());
+      if (spec.form_factor > 0 && !(spec.length > 0)) {
+        throw InputError(v->where("form_factor") + ": " + v->path() +
+                         ".form_factor needs the hull's length (" + v->path() +
+                         ".length) for the Reynolds number of the ITTC-1957 line");
+      }
     } else if (spec.type == "cylinder") {
       spec.diameter = v->required<double>("diameter", Range::positive());
       spec.speed = v->required<double>("speed", Range::positive());

@@ -42,8 +42,10 @@ struct VerificationSpec {
   Real length = 2.0, station = 0.97008;
   Real reference_cf = 0, reference_cd = 0;
   /// resistance: the hull's wetted area [m²] and the measured C_T (wall
-  /// patch and speed as above).
-  Real area = 1.0, reference_ct = 0;
+  /// patch and speed as above); with the hull's length (0: not given) also
+  /// Re and the ITTC-1957 line, and with a form factor 1 + k (0: none) the
+  /// line's C_T = (1 + k)·C_F.
+  Real area = 1.0, reference_ct = 0, form_factor = 0;
 };
 
 /// A Lamb–Oseen vortex about an axis parallel to z added to the initial

@@ -21,6 +21,7 @@
 #include "sim/CylinderMetrics.hpp"
 #include "sim/FlatPlateMetrics.hpp"
 #include "sim/FlowCheckpoint.hpp"
+#include "sim/FrictionLine.hpp"
 #include "sim/GhiaComparison.hpp"
 #include "sim/GridFlow.hpp"
 #include "sim/MovingOverset.hpp"
@@ -1180,12 +1181,31 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
       j["ct_reference"] = v.reference_ct;
       j["ct_error"] = (ct - v.reference_ct) / v.reference_ct;
     }
+    std::string line;
+    if (v.length > 0) {
+      const Real reynolds = v.speed * v.length / flow.fluid.kinematic_viscosity;
+      const Real cf = ittc1957_friction(reynolds);
+      j["reynolds"] = reynolds;
+      j["cf_ittc57"] = cf;
+      j["ct_over_cf_ittc57"] = ct / cf;
+      line = "; Re " + fixed(reynolds, 4) + ", ITTC-1957 C_F " + fixed(cf, 6) + ", C_T / C_F " +
+             fixed(ct / cf, 4);
+      if (v.form_factor > 0) {
+        const Real predicted = v.form_factor * cf;
+        j["form_factor"] = v.form_factor;
+        j["ct_ittc57"] = predicted;
+        j["ct_ittc57_error"] = (ct - predicted) / predicted;
+        line += ", (1 + k) C_F " + fixed(predicted, 6) + " (" +
+                fixed(100 * (ct - predicted) / predicted, 3) + " %)";
+      }
+    }
     log.info(
         "resistance: Ct " + fixed(ct, 5) + " = friction " + fixed(j.at("ct_friction").number(), 5) +
         " + pressure " + fixed(j.at("ct_pressure").number(), 5) +
         (v.reference_ct > 0 ? " (measured " + fixed(v.reference_ct, 5) + ", " +
                                   fixed(100 * (ct - v.reference_ct) / v.reference_ct, 3) + " %)"
-                            : std::string()));
+                            : std::string()) +
+        line);
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =

@@ -224,6 +224,20 @@ class ImpulsiveStartTest(unittest.TestCase):
         self.assertLess(flow["max_continuity_error"], 1e-6)
         self.assertLess(flow["max_fringe_imbalance"], 0.05)
 
+    def test_bounded_convection_starts_a_hull_without_relaxation(self):
+        # The same inflow also sits in the momentum diagonal, sum of outflows
+        # rather than of inflows: at SUBOFF's nose H/A then exceeded the
+        # stream a hundredfold in the first iteration (unrelaxed, dt 0.02 s).
+        # Taking the net outflow off the diagonal (u.grad u) keeps the row
+        # dominant; nothing changes once the fluxes conserve mass.
+        case = "validation/suboff-bare-hull.yaml"
+        common = ("time.steps=2", "output.vtk=false", "solver.convection=linear-upwind")
+        flow = run_case(case, *common)["flow"]
+        self.assertEqual(flow["steps"], 2)
+        self.assertLess(flow["max_continuity_error"], 1e-4)
+        with self.assertRaisesRegex(AssertionError, r"failed \(3\)[\s\S]*velocity diverged"):
+            run_case(case, *common, "solver.bounded_convection=false")
+
 
 if __name__ == "__main__":
     unittest.main()

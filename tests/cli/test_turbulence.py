@@ -175,6 +175,49 @@ class FlatPlateTest(unittest.TestCase):
 SST = ["--set", "turbulence={model: sst, k: 1.0e-4, omega: 1.0}"]
 
 
+SUBOFF = SOURCE / "cases/validation/suboff-bare-hull.yaml"
+SUBOFF_FULL_SCALE = SOURCE / "cases/validation/suboff-full-scale.yaml"
+
+
+class ResistanceTest(unittest.TestCase):
+    """The resistance summary of SUBOFF's cases on a grid of a few thousand
+    cells for a few steps: its numbers follow from the case and the ITTC-1957
+    line (the converged C_T is in test_turbulence_long)."""
+
+    def setUp(self):
+        self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-resistance-"))
+
+    def tearDown(self):
+        shutil.rmtree(self.tmp, ignore_errors=True)
+
+    COARSE = ["grids.hull.generator.n_axial=32", "grids.hull.generator.n_around=8",
+              "time.steps=3", "output.vtk=false"]
+
+    def test_full_scale_summary_follows_from_the_ittc_line(self):
+        out = self.tmp / "full"
+        r = run("run", SUBOFF_FULL_SCALE, "--out", out, *sets(self.COARSE))
+        self.assertEqual(r.returncode, 0, r.stderr)
+        flow = json.loads((out / "summary.json").read_text())["flow"]
+        reynolds = 9.6 * 104.5464 / 1.004e-6
+        cf = 0.075 / (math.log10(reynolds) - 2) ** 2
+        self.assertAlmostEqual(flow["reynolds"] / reynolds, 1.0, delta=1e-12)
+        self.assertAlmostEqual(flow["cf_ittc57"] / cf, 1.0, delta=1e-12)
+        self.assertAlmostEqual(flow["ct_ittc57"] / (1.1014 * cf), 1.0, delta=1e-12)
+        self.assertAlmostEqual(flow["ct_ittc57_error"],
+                               (flow["ct"] - flow["ct_ittc57"]) / flow["ct_ittc57"], delta=1e-12)
+        self.assertAlmostEqual(flow["ct"], flow["ct_friction"] + flow["ct_pressure"], delta=1e-12)
+        self.assertAlmostEqual(flow["ct_over_cf_ittc57"], flow["ct"] / cf, delta=1e-9)
+        self.assertIn("ITTC-1957 C_F", r.stdout)
+        # An impulsive start: friction on the hull acts downstream.
+        self.assertGreater(flow["ct_friction"], 0)
+
+    def test_a_form_factor_needs_the_hull_length(self):
+        r = run("check", SUBOFF, "--set", "verification.form_factor=1.1",
+                "--set", "verification.length=0")
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("verification.form_factor needs the hull's length", r.stderr)
+
+
 class MovingSstTest(unittest.TestCase):
     def setUp(self):
         self.tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-sst-moving-"))
