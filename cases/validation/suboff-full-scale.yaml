@@ -16,6 +16,14 @@
 # body lengths travelled per step) to a steady state, as the model case.
 # summary.json: flow.ct, flow.cf_ittc57, flow.ct_ittc57 ((1 + k) C_F),
 # flow.ct_ittc57_error, flow.reynolds.
+# Measured (2026-12-14): C_T 0.0017845, +5.85 % of (1 + k) C_F, friction
+# 0.0015614 (+2.0 % of the line's 0.0015307), pressure 0.00022302; steady
+# from t = 12 s; 250 steps in 1087 s on one core (loaded for half of it).
+# So this hull's C_T / C_F is 1.166 at Re 1e9 against 1.108 at model scale
+# (the same numerics there): C_T falls with Re as the line does, the form
+# factor grows by 5 %. Linear-upwind diverges here in the first step (the
+# wall cells' gradient extrapolated across 1 mm cells whose faces carry
+# the start's flux); the bounded high-resolution scheme does not.
 name: suboff-full-scale
 description: DARPA SUBOFF bare hull at full scale (x24), Re 1e9, SST with wall functions
 grids:

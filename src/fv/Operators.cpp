@@ -136,6 +136,25 @@ void add_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
   }
 }
 
+Index add_positive_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
+                                   const std::vector<Real>& old, const std::vector<Real>& old_old,
+                                   FaceMatrix& m) {
+  Index euler = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    const Real vdt = g.volume[c] / dt;
+    const Real bdf2_old = 2.0 * old[c] - 0.5 * old_old[c];
+    if (scheme == TimeScheme::bdf2 && bdf2_old >= 0) {
+      m.diagonal[c] += 1.5 * vdt;
+      m.source[c] += vdt * bdf2_old;
+    } else {
+      m.diagonal[c] += vdt;
+      m.source[c] += vdt * old[c];
+      euler += scheme == TimeScheme::bdf2 ? 1 : 0;
+    }
+  }
+  return euler;
+}
+
 std::vector<Real> off_diagonal_product(const FvGeometry& g, const FaceMatrix& m,
                                        const std::vector<Real>& x) {
   std::vector<Real> y(g.n_owned_cells, 0.0);

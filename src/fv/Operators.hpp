@@ -60,6 +60,15 @@ void add_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
                          const std::vector<Real>& old, const std::vector<Real>& old_old,
                          FaceMatrix& m);
 
+/// The same for a quantity that must stay positive (k, ω): BDF2 where its
+/// old-time source 2φ⁰ − ½φ⁻¹ is not negative, Euler in the cells where it
+/// is (φ fell more than fourfold in the last step), since a negative source
+/// drives the cell below zero whatever the rest of its row. Returns the
+/// number of owned cells that took Euler (0 for Euler throughout).
+Index add_positive_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
+                                   const std::vector<Real>& old, const std::vector<Real>& old_old,
+                                   FaceMatrix& m);
+
 /// Coefficient of φ_P in the time term per unit volume (1/Δt or 3/(2Δt)).
 Real time_diagonal_factor(Real dt, TimeScheme scheme);
 

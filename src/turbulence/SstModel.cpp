@@ -249,11 +249,16 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   const Real w_floor = omega_floor_fraction * m_options.inflow_omega;
   std::int64_t clipped = 0;
 
-  // k: production explicit, destruction β* ω k implicit.
+  // k: production explicit, destruction β* ω k implicit. Both k and ω take
+  // Euler where BDF2's old-time source would be negative: where they fall
+  // fast (β* ω Δt of order one at full scale's steps), BDF2 took thousands
+  // of cells below zero every step, and the floors left the boundary
+  // layer's edge without turbulence (SUBOFF at Re 1e9: C_f a sixth of the
+  // ITTC line).
   {
     FaceMatrix m(n, g.n_internal_faces);
     if (transient)
-      add_time_derivative(g, dt, scheme, m_k_old, m_k_old_old, m);
+      add_positive_time_derivative(g, dt, scheme, m_k_old, m_k_old_old, m);
     add_convection(g, flux, m_options.convection, m_k, grad_k, m);
     add_diffusion(g, diffusivity(c.sigma_k1, c.sigma_k2), m_k, grad_k, m);
     for (Index cell = 0; cell < n; ++cell) {
@@ -284,7 +289,7 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   {
     FaceMatrix m(n, g.n_internal_faces);
     if (transient)
-      add_time_derivative(g, dt, scheme, m_omega_old, m_omega_old_old, m);
+      add_positive_time_derivative(g, dt, scheme, m_omega_old, m_omega_old_old, m);
     add_convection(g, flux, m_options.convection, m_omega, grad_w, m);
     add_diffusion(g, diffusivity(c.sigma_omega1, c.sigma_omega2), m_omega, grad_w, m);
     for (Index cell = 0; cell < n; ++cell) {

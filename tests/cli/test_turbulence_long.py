@@ -68,16 +68,14 @@ class SuboffLongTest(unittest.TestCase):
         self.assertLess(abs(flow["ct_friction"] / flow["cf_ittc57"] - 1), 0.05, flow)
 
     # The issue sets no target at full scale, only the trend; the bound (10 %
-    # of (1 + k) C_F) was set before the first run, which missed it: C_T
-    # 0.0011144 (-33.9 %), friction 0.00026928 against the line's 0.00153.
-    # The boundary layer stays a few centimetres thick and weakly turbulent
-    # (nu_t/nu at most about 300 at midships). Remove the decorator when it
-    # holds.
-    @unittest.expectedFailure
+    # of (1 + k) C_F) was set before the first run. Measured when this was
+    # written: C_T 0.0017845, +5.85 %, friction +2.0 % of the line (before
+    # k and omega took Euler where BDF2 would go negative: -33.9 %).
     def test_full_scale_resistance_follows_the_ittc_line(self):
         flow = self.run_case(SUBOFF_FULL_SCALE)
         self.assertLess(flow["ct"], 0.0031689)  # falls with Re (model scale above)
         self.assertLess(abs(flow["ct_ittc57_error"]), 0.10, flow)
+        self.assertLess(abs(flow["ct_friction"] / flow["cf_ittc57"] - 1), 0.05, flow)
 
 
 if __name__ == "__main__":

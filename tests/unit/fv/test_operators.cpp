@@ -162,6 +162,32 @@ TEST(Operators, ConvectionOfConstantWithDivergenceFreeFluxIsZero) {
   }
 }
 
+TEST(Operators, PositiveTimeTermTakesEulerWhereBdf2WouldDriveBelowZero) {
+  const LocalMesh mesh = box(2, 2, 2);
+  const FvGeometry g = make_fv_geometry(mesh);
+  // Four cells fell tenfold in the last step, four by half.
+  std::vector<Real> old(g.n_cells), old_old(g.n_cells);
+  for (Index c = 0; c < g.n_cells; ++c) {
+    old[c] = 1.0;
+    old_old[c] = c % 2 == 0 ? 10.0 : 2.0;
+  }
+  FaceMatrix positive(g.n_owned_cells, g.n_internal_faces), bdf2 = positive, euler = positive;
+  EXPECT_EQ(add_positive_time_derivative(g, 0.1, TimeScheme::bdf2, old, old_old, positive), 4);
+  add_time_derivative(g, 0.1, TimeScheme::bdf2, old, old_old, bdf2);
+  add_time_derivative(g, 0.1, TimeScheme::euler, old, old_old, euler);
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    const FaceMatrix& expected = c % 2 == 0 ? euler : bdf2;
+    EXPECT_EQ(positive.diagonal[c], expected.diagonal[c]) << c;
+    EXPECT_EQ(positive.source[c], expected.source[c]) << c;
+    EXPECT_GE(positive.source[c], 0.0) << c;
+  }
+  EXPECT_LT(bdf2.source[0], 0.0);  // what BDF2 itself would have put there
+  FaceMatrix all_euler(g.n_owned_cells, g.n_internal_faces);
+  EXPECT_EQ(add_positive_time_derivative(g, 0.1, TimeScheme::euler, old, old_old, all_euler), 0);
+  for (Index c = 0; c < g.n_owned_cells; ++c)
+    EXPECT_EQ(all_euler.source[c], euler.source[c]) << c;
+}
+
 TEST(Operators, BoundedConvectionIsAdvectiveWhateverTheFluxDivergence) {
   // Random face fluxes conserve nothing. Taking the net outflow off the
   // diagonal leaves u·∇φ: a constant is carried without residual, and each
