@@ -431,7 +431,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   if (overset)
     history_header << ",fringe_imbalance";
   if (flow_solver.turbulence())
-    history_header << ",residual_k,residual_omega,clipped_k_omega";
+    history_header << ",residual_k,residual_omega,clipped_k_omega,euler_k_omega";
   if (mover)
     history_header << ",orphans,receptors,revived_cells,assembly_s";
   const bool check_contact = moving_overset && contact.n_pairs() > 0;
@@ -750,10 +750,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         history << ',' << last.fringe_imbalance;
       if (flow_solver.turbulence()) {
         // k and ω are floored, never negative; the cells raised to their
-        // floor in the step's last outer iteration are reported (issue 6).
+        // floor in the step's last outer iteration are reported (issue 6),
+        // and those whose time term fell back from BDF2 to Euler.
         const std::int64_t clipped = flow_solver.turbulence()->last_report().clipped;
         history << ',' << last.turbulence_residual[0] << ',' << last.turbulence_residual[1] << ','
-                << clipped;
+                << clipped << ',' << flow_solver.turbulence()->last_report().euler_cells;
         if (clipped > 0 && !clipping_reported) {
           log.warn("turbulence: step " + std::to_string(step) + ": " + std::to_string(clipped) +
                    " cell(s) had k or omega raised to its floor (history.csv clipped_k_omega)");

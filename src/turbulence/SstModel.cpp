@@ -247,7 +247,7 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   SstReport report;
   const Real k_floor = k_floor_fraction * m_options.inflow_k;
   const Real w_floor = omega_floor_fraction * m_options.inflow_omega;
-  std::int64_t clipped = 0;
+  std::int64_t clipped = 0, euler_cells = 0;
 
   // k: production explicit, destruction β* ω k implicit. Both k and ω take
   // Euler where BDF2's old-time source would be negative: where they fall
@@ -258,7 +258,7 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   {
     FaceMatrix m(n, g.n_internal_faces);
     if (transient)
-      add_positive_time_derivative(g, dt, scheme, m_k_old, m_k_old_old, m);
+      euler_cells += add_positive_time_derivative(g, dt, scheme, m_k_old, m_k_old_old, m);
     add_convection(g, flux, m_options.convection, m_k, grad_k, m);
     add_diffusion(g, diffusivity(c.sigma_k1, c.sigma_k2), m_k, grad_k, m);
     for (Index cell = 0; cell < n; ++cell) {
@@ -289,7 +289,7 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
   {
     FaceMatrix m(n, g.n_internal_faces);
     if (transient)
-      add_positive_time_derivative(g, dt, scheme, m_omega_old, m_omega_old_old, m);
+      euler_cells += add_positive_time_derivative(g, dt, scheme, m_omega_old, m_omega_old_old, m);
     add_convection(g, flux, m_options.convection, m_omega, grad_w, m);
     add_diffusion(g, diffusivity(c.sigma_omega1, c.sigma_omega2), m_omega, grad_w, m);
     for (Index cell = 0; cell < n; ++cell) {
@@ -334,6 +334,7 @@ SstReport SstModel::solve(const FvGeometry& g, const std::array<ScalarField, 3>&
     update_boundary_values(g, m_omega);
   }
   report.clipped = m_comm.sum(clipped);
+  report.euler_cells = m_comm.sum(euler_cells);
   update_eddy_viscosity(g, strain);
   m_last_report = report;
   return report;

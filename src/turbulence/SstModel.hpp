@@ -59,6 +59,9 @@ struct SstReport {
   Real residual_k = 0, residual_omega = 0;  ///< normalised, before the solve
   int iterations_k = 0, iterations_omega = 0;
   std::int64_t clipped = 0;  ///< cells whose k or ω was raised to its floor (all ranks)
+  /// Cells whose k or ω equation took Euler because BDF2's old-time source
+  /// was negative (all ranks; transient BDF2 runs only).
+  std::int64_t euler_cells = 0;
 };
 
 /// The k and ω fields of one rank and the eddy viscosity they give.

@@ -208,6 +208,12 @@ class ResistanceTest(unittest.TestCase):
         self.assertAlmostEqual(flow["ct"], flow["ct_friction"] + flow["ct_pressure"], delta=1e-12)
         self.assertAlmostEqual(flow["ct_over_cf_ittc57"], flow["ct"] / cf, delta=1e-9)
         self.assertIn("ITTC-1957 C_F", r.stdout)
+        # The cells whose k or omega took Euler for BDF2, counted per step.
+        lines = (out / "history.csv").read_text().splitlines()
+        column = lines[0].split(",").index("euler_k_omega")
+        counts = [int(line.split(",")[column]) for line in lines[1:]]
+        self.assertEqual(len(counts), 3)
+        self.assertTrue(all(0 <= c <= 2 * 32 * 8 * 48 for c in counts), counts)
         # An impulsive start: friction on the hull acts downstream.
         self.assertGreater(flow["ct_friction"], 0)
 
