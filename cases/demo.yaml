@@ -13,10 +13,12 @@
 # centrelines; the sea surface z = 0 a symmetry plane, as in the study).
 #
 # Coarse on purpose (57 000 cells, y+ in the thousands) and first-order
-# upwind: the grids' worst cells (83-86 deg non-orthogonal at the tanker's
-# bow pole and the sail's tip) made the second-order schemes diverge there
-# (linear-upwind at t = 34 s, and at 72 s with dt 0.5 s; the bounded
-# high-resolution scheme at 85 s). So read it for the shape of the
+# upwind: linear-upwind diverges at t = 51 s (27 s with bounded convection)
+# in the tanker grid's thin outer-layer cells ahead of its bow, where the
+# layers offset along the bow's forward-pointing normals crowd onto the
+# centreplane, once the grid's front leaves the background's finest box
+# (with that box extended, at t = 34 s at the sail's trailing edge under
+# the keel). So read it for the shape of the
 # interaction, not its digits: the held submarine is pushed down ahead of
 # the bow, sucked up and pitched bow-down as the bow passes, sucked up and
 # pitched bow-up as the stern passes; its axial force peaks at several times

@@ -6,7 +6,7 @@
 # The hull's O-grid (Groves et al. 1989 meridian, model scale 4.356 m)
 # reaches 6 m (about 11 diameters) from the hull, where the far field takes
 # the free stream; SST with the automatic wall treatment, first cell 1 mm
-# (y+ about 60 on the midbody). Transient from a uniform start at dt 0.02 s
+# (first-cell y+ 0.9 to 81, area mean 56, as summary.json reports it). Transient from a uniform start at dt 0.02 s
 # to a steady state (C_T steady to 4 digits by t = 3 s, two body lengths of
 # travel), with bounded second-order convection.
 # summary.json: flow.ct (drag / (0.5 rho U^2 S)), flow.ct_reference,

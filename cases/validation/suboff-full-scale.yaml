@@ -10,8 +10,8 @@
 # must hold is the trend, C_T falling with Re as the line does.
 # The grid is the model's scaled by 24 (far field 144 m = 11 diameters
 # from the hull, end spacing 0.096 m) except the first cell, 1 mm as at
-# model scale, which puts the first cell's centre near y+ 130 on the
-# midbody (log layer; at model scale y+ is about 60).
+# model scale: the run's first-cell y+ is 5.3 to 178, area mean 132 (log
+# layer; at model scale 0.9 to 81, mean 56).
 # Transient from a uniform start at dt 0.15 s (the model's dt 0.02 s in
 # body lengths travelled per step) to a steady state, as the model case.
 # summary.json: flow.ct, flow.cf_ittc57, flow.ct_ittc57 ((1 + k) C_F),

@@ -121,38 +121,43 @@ Real time_diagonal_factor(Real dt, TimeScheme scheme) {
   return scheme == TimeScheme::euler ? 1.0 / dt : 1.5 / dt;
 }
 
+namespace {
+
+// Euler or BDF2 per cell; with keep_positive, Euler wherever BDF2's old-time
+// source would be negative. Returns the cells that took Euler for BDF2.
+Index add_time_terms(const FvGeometry& g, Real dt, TimeScheme scheme, bool keep_positive,
+                     const std::vector<Real>& old, const std::vector<Real>& old_old,
+                     FaceMatrix& m) {
+  Index euler = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    const Real vdt = g.volume[c] / dt;
+    if (scheme == TimeScheme::bdf2) {
+      const Real bdf2_old = 2.0 * old[c] - 0.5 * old_old[c];
+      if (!keep_positive || bdf2_old >= 0) {
+        m.diagonal[c] += 1.5 * vdt;
+        m.source[c] += vdt * bdf2_old;
+        continue;
+      }
+      ++euler;
+    }
+    m.diagonal[c] += vdt;
+    m.source[c] += vdt * old[c];
+  }
+  return euler;
+}
+
+}  // namespace
+
 void add_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
                          const std::vector<Real>& old, const std::vector<Real>& old_old,
                          FaceMatrix& m) {
-  for (Index c = 0; c < g.n_owned_cells; ++c) {
-    const Real vdt = g.volume[c] / dt;
-    if (scheme == TimeScheme::euler) {
-      m.diagonal[c] += vdt;
-      m.source[c] += vdt * old[c];
-    } else {
-      m.diagonal[c] += 1.5 * vdt;
-      m.source[c] += vdt * (2.0 * old[c] - 0.5 * old_old[c]);
-    }
-  }
+  add_time_terms(g, dt, scheme, false, old, old_old, m);
 }
 
 Index add_positive_time_derivative(const FvGeometry& g, Real dt, TimeScheme scheme,
                                    const std::vector<Real>& old, const std::vector<Real>& old_old,
                                    FaceMatrix& m) {
-  Index euler = 0;
-  for (Index c = 0; c < g.n_owned_cells; ++c) {
-    const Real vdt = g.volume[c] / dt;
-    const Real bdf2_old = 2.0 * old[c] - 0.5 * old_old[c];
-    if (scheme == TimeScheme::bdf2 && bdf2_old >= 0) {
-      m.diagonal[c] += 1.5 * vdt;
-      m.source[c] += vdt * bdf2_old;
-    } else {
-      m.diagonal[c] += vdt;
-      m.source[c] += vdt * old[c];
-      euler += scheme == TimeScheme::bdf2 ? 1 : 0;
-    }
-  }
-  return euler;
+  return add_time_terms(g, dt, scheme, true, old, old_old, m);
 }
 
 std::vector<Real> off_diagonal_product(const FvGeometry& g, const FaceMatrix& m,

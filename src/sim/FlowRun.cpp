@@ -27,6 +27,7 @@
 #include "sim/MovingOverset.hpp"
 #include "sim/OversetSystem.hpp"
 #include "sim/VtkWriter.hpp"
+#include "sim/WallYPlus.hpp"
 
 namespace oversea {
 namespace {
@@ -1142,6 +1143,11 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         wall_y_plus_at(solver, plate, v.station, flow.fluid.kinematic_viscosity, comm);
     j["cf_at_0p97"] = cf;
     j["cd_plate"] = cd;
+    const WallYPlusRange y_plus =
+        wall_y_plus_range(solver, plate, flow.fluid.kinematic_viscosity, comm);
+    j["y_plus_wall_min"] = y_plus.min;
+    j["y_plus_wall_mean"] = y_plus.mean;
+    j["y_plus_wall_max"] = y_plus.max;
     std::string compared;
     if (v.reference_cf > 0) {
       j["reference_cf"] = v.reference_cf;
@@ -1178,35 +1184,38 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     j["ct_friction"] = fv.dot(along) / q;
     j["ct_pressure"] = fp.dot(along) / q;
     j["resistance_n"] = (fp + fv).dot(along);
+    const WallYPlusRange y_plus =
+        wall_y_plus_range(solver, hull, flow.fluid.kinematic_viscosity, comm);
+    j["y_plus_wall_min"] = y_plus.min;
+    j["y_plus_wall_mean"] = y_plus.mean;
+    j["y_plus_wall_max"] = y_plus.max;
+    auto percent = [&](const char* key) { return fixed(100 * j.at(key).number(), 3) + " %"; };
+    std::string line = "resistance: Ct " + fixed(ct, 5) + " = friction " +
+                       fixed(j.at("ct_friction").number(), 5) + " + pressure " +
+                       fixed(j.at("ct_pressure").number(), 5);
     if (v.reference_ct > 0) {
       j["ct_reference"] = v.reference_ct;
       j["ct_error"] = (ct - v.reference_ct) / v.reference_ct;
+      line += " (measured " + fixed(v.reference_ct, 5) + ", " + percent("ct_error") + ")";
     }
-    std::string line;
     if (v.length > 0) {
       const Real reynolds = v.speed * v.length / flow.fluid.kinematic_viscosity;
       const Real cf = ittc1957_friction(reynolds);
       j["reynolds"] = reynolds;
       j["cf_ittc57"] = cf;
       j["ct_over_cf_ittc57"] = ct / cf;
-      line = "; Re " + fixed(reynolds, 4) + ", ITTC-1957 C_F " + fixed(cf, 6) + ", C_T / C_F " +
-             fixed(ct / cf, 4);
+      line += "; Re " + fixed(reynolds, 4) + ", ITTC-1957 C_F " + fixed(cf, 6) + ", C_T / C_F " +
+              fixed(j.at("ct_over_cf_ittc57").number(), 4);
       if (v.form_factor > 0) {
         const Real predicted = v.form_factor * cf;
         j["form_factor"] = v.form_factor;
         j["ct_ittc57"] = predicted;
         j["ct_ittc57_error"] = (ct - predicted) / predicted;
-        line += ", (1 + k) C_F " + fixed(predicted, 6) + " (" +
-                fixed(100 * (ct - predicted) / predicted, 3) + " %)";
+        line += ", (1 + k) C_F " + fixed(predicted, 6) + " (" + percent("ct_ittc57_error") + ")";
       }
     }
-    log.info(
-        "resistance: Ct " + fixed(ct, 5) + " = friction " + fixed(j.at("ct_friction").number(), 5) +
-        " + pressure " + fixed(j.at("ct_pressure").number(), 5) +
-        (v.reference_ct > 0 ? " (measured " + fixed(v.reference_ct, 5) + ", " +
-                                  fixed(100 * (ct - v.reference_ct) / v.reference_ct, 3) + " %)"
-                            : std::string()) +
-        line);
+    log.info(line + "; first-cell y+ " + fixed(y_plus.min, 3) + " to " + fixed(y_plus.max, 3) +
+             ", mean " + fixed(y_plus.mean, 3));
   }
   if (flow.verification && flow.verification->type == "ghia-cavity") {
     const GhiaComparison g =

@@ -100,6 +100,17 @@ class FlatPlateTest(unittest.TestCase):
         self.assertLess(abs(flow["cf_at_0p97"] - RESOLVED_CF) / RESOLVED_CF, 0.05, flow)
         self.assertGreater(flow["y_plus_at_station"], 45)
         self.assertLess(flow["y_plus_at_station"], 75)
+        # The plate's y+ range holds the station's. Its first cell is one
+        # height all along, so the area mean of y+ ~ sqrt(C_f) is at most
+        # y+(station) sqrt(C_D / C_f(station)) (Jensen), and close to it as
+        # C_f varies slowly along a turbulent plate.
+        self.assertLessEqual(flow["y_plus_wall_min"], flow["y_plus_at_station"])
+        self.assertGreaterEqual(flow["y_plus_wall_max"], flow["y_plus_at_station"])
+        bound = flow["y_plus_at_station"] * math.sqrt(flow["cd_plate"] / flow["cf_at_0p97"])
+        self.assertLessEqual(flow["y_plus_wall_mean"], 1.01 * bound, flow)
+        self.assertGreater(flow["y_plus_wall_mean"], 0.9 * bound, flow)
+        print(f"plate y+ {flow['y_plus_wall_min']:.3g} to {flow['y_plus_wall_max']:.3g}, "
+              f"mean {flow['y_plus_wall_mean']:.4g} (bound {bound:.4g})")
 
     def test_overset_free_stream_keeps_its_velocity_and_decays_its_turbulence(self):
         # A uniform stream through a turned overset patch, no walls (F1 = 0):
@@ -208,6 +219,10 @@ class ResistanceTest(unittest.TestCase):
         self.assertAlmostEqual(flow["ct"], flow["ct_friction"] + flow["ct_pressure"], delta=1e-12)
         self.assertAlmostEqual(flow["ct_over_cf_ittc57"], flow["ct"] / cf, delta=1e-9)
         self.assertIn("ITTC-1957 C_F", r.stdout)
+        self.assertIn("first-cell y+", r.stdout)
+        self.assertGreater(flow["y_plus_wall_min"], 0)
+        self.assertLessEqual(flow["y_plus_wall_min"], flow["y_plus_wall_mean"])
+        self.assertLessEqual(flow["y_plus_wall_mean"], flow["y_plus_wall_max"])
         # The cells whose k or omega took Euler for BDF2, counted per step.
         lines = (out / "history.csv").read_text().splitlines()
         column = lines[0].split(",").index("euler_k_omega")
