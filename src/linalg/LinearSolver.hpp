@@ -36,8 +36,8 @@ struct LinearSolverOptions {
   double relative_tolerance = 1e-8;
   double absolute_tolerance = 1e-50;
   /// Relative tolerance of the intermediate solves of a transient step (all
-  /// but its last), as OpenFOAM's relTol beside pFinal/UFinal; applied per
-  /// solve by the flow solver.
+  /// but its last), as OpenFOAM's relTol beside pFinal/UFinal, and of every
+  /// pressure solve of a steady run; applied per solve by the flow solver.
   double intermediate_relative_tolerance = 0.01;
   int max_iterations = 1000;
   /// Keep the preconditioner (e.g. the AMG hierarchy) when only the values of

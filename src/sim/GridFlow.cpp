@@ -98,26 +98,29 @@ GridFlow::GridFlow(const ComponentGrid& grid, LocalMesh local, const FlowCase& f
   detect_two_d(grid, m_local, comm, options, log);
   // Transient steps take every solve but the step's last to the intermediate
   // tolerance (OpenFOAM's relTol beside pFinal/UFinal); the outer iterations
-  // converge the rest. Steady runs use the final tolerance throughout.
+  // converge the rest. Steady SIMPLE has no last solve: its outer iterations
+  // converge everything, so its pressure solves stop at the intermediate
+  // tolerance too (simpleFoam's relTol), which leaves the converged answer as
+  // it is and takes a quarter of the iterations; its momentum solves, a few
+  // iterations each, keep the final one.
   const bool transient = !flow.pimple.steady;
-  auto set_tolerance = [transient](LinearSolver& s, const LinearSolverOptions& o, bool final) {
-    const Real rtol =
-        (transient && !final) ? o.intermediate_relative_tolerance : o.relative_tolerance;
+  auto set_tolerance = [](LinearSolver& s, const LinearSolverOptions& o, bool intermediate) {
+    const Real rtol = intermediate ? o.intermediate_relative_tolerance : o.relative_tolerance;
     petsc_check(
         KSPSetTolerances(s.raw(), rtol, o.absolute_tolerance, PETSC_DEFAULT, o.max_iterations),
         "KSPSetTolerances");
   };
   const LinearSolverOptions momentum_options = flow.momentum_solver,
                             pressure_options = flow.pressure_solver;
-  auto momentum = [this, set_tolerance, momentum_options](const FaceMatrix& m, std::vector<Real>& x,
-                                                          bool final) {
-    set_tolerance(m_momentum_solver, momentum_options, final);
+  auto momentum = [this, transient, set_tolerance, momentum_options](
+                      const FaceMatrix& m, std::vector<Real>& x, bool final) {
+    set_tolerance(m_momentum_solver, momentum_options, transient && !final);
     return static_cast<int>(
         m_momentum_solver.solve_into_cells(m_momentum_matrix, m, m_local, x).iterations);
   };
-  auto pressure = [this, set_tolerance, pressure_options](const FaceMatrix& m, std::vector<Real>& x,
-                                                          bool final) {
-    set_tolerance(m_pressure_solver, pressure_options, final);
+  auto pressure = [this, transient, set_tolerance, pressure_options](
+                      const FaceMatrix& m, std::vector<Real>& x, bool final) {
+    set_tolerance(m_pressure_solver, pressure_options, !transient || !final);
     return static_cast<int>(
         m_pressure_solver.solve_into_cells(m_pressure_matrix, m, m_local, x).iterations);
   };

@@ -53,8 +53,13 @@ class CavityTest(unittest.TestCase):
         self.assertLessEqual(flow["ghia_max_abs_error_v"], 0.01)
 
     def test_two_ranks_give_the_one_rank_answer(self):
-        one = run_case("verification/cavity-re100.yaml", COARSE, "time.steps=60")["flow"]
-        two = run_case("verification/cavity-re100.yaml", COARSE, "time.steps=60", ranks=2)["flow"]
+        # 60 SIMPLE iterations are short of convergence, where each pressure
+        # solve's tolerance still shows: they are taken to 1e-6 here (steady
+        # runs stop them at 0.01 by default).
+        tight = "solver.pressure.intermediate_relative_tolerance=1e-6"
+        one = run_case("verification/cavity-re100.yaml", COARSE, "time.steps=60", tight)["flow"]
+        two = run_case("verification/cavity-re100.yaml", COARSE, "time.steps=60", tight,
+                       ranks=2)["flow"]
         for key in ("ghia_max_abs_error_u", "ghia_max_abs_error_v"):
             self.assertAlmostEqual(one[key], two[key], delta=1e-6, msg=key)
         # Same iterates to solver tolerance: the residual histories agree closely.

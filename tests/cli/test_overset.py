@@ -190,11 +190,16 @@ class OversetTest(unittest.TestCase):
         # The composite mesh is partitioned by position, so a receptor and its
         # donors (same place, other grid) land on the same rank or in its
         # ghost layer; the receptor rows then couple across ranks like faces.
+        # 20 SIMPLE iterations are far from converged, where each pressure
+        # solve's tolerance still shows: they are taken to 1e-6 here (steady
+        # runs stop them at 0.01 by default), so the two agree to that.
         forces = []
         for ranks in (None, 2):
             out = self.tmp / f"r{ranks}"
             r = run("run", SOURCE / "cases/verification/cylinder-re40-overset.yaml", "--out", out,
-                    "--set", "time.steps=20", mpi_ranks=ranks)
+                    "--set", "time.steps=20",
+                    "--set", "solver.pressure.intermediate_relative_tolerance=1e-6",
+                    mpi_ranks=ranks)
             self.assertEqual(r.returncode, 0, r.stderr)
             rows = (out / "history.csv").read_text().splitlines()
             header = rows[0].split(",")

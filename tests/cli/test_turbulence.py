@@ -132,10 +132,16 @@ class FlatPlateTest(unittest.TestCase):
         self.assertAlmostEqual(min(omega) / omega_exact, 1.0, delta=5e-3)
 
     def test_two_ranks_give_the_one_rank_answer(self):
+        # 150 iterations are short of convergence, where each pressure
+        # solve's tolerance still shows: the solves are taken to 1e-6 here
+        # (steady runs stop them at 0.01 by default), so the two agree to
+        # that.
         cfs = []
         for ranks in (None, 2):
             out = self.tmp / f"r{ranks}"
-            r = run("run", FLAT_PLATE, "--out", out, *sets(COARSE + ["time.steps=150"]),
+            r = run("run", FLAT_PLATE, "--out", out,
+                    *sets(COARSE + ["time.steps=150",
+                                    "solver.pressure.intermediate_relative_tolerance=1e-6"]),
                     mpi_ranks=ranks)
             self.assertEqual(r.returncode, 0, r.stderr)
             cfs.append(self.flow(out)["cf_at_0p97"])
