@@ -6,8 +6,10 @@
 #include <limits>
 #include <vector>
 
+#include "assembly/BodySolid.hpp"
 #include "assembly/SurfaceDistance.hpp"
 #include "core/Error.hpp"
+#include "support/TestSolids.hpp"
 
 namespace oversea {
 namespace {
@@ -60,6 +62,32 @@ TEST(SurfaceDistance, IsTheNearestOfManyTriangles) {
                          SurfaceDistance({corners[k], corners[k + 1], corners[k + 2]}).distance(p));
     EXPECT_EQ(s.distance(p), nearest) << "query " << q;
   }
+}
+
+TEST(SurfaceDistance, AgreesWithCgalsClosestPointOnAHull) {
+  // The wall distance's own tree against CGAL's AABB tree (BodySolid) on a
+  // slender spheroid's 3 000 triangles, at points inside and outside it,
+  // near and far.
+  const SurfaceMesh hull = test::ellipsoid_surface(Vec3(0.5, 0.5, 4.0), 40, 36, Vec3(1, -2, 0.5));
+  std::vector<Vec3> corners;
+  for (const auto& t : hull.triangles)
+    for (Index v : t)
+      corners.push_back(hull.points[v]);
+  const SurfaceDistance ours(corners);
+  const BodySolid cgal(hull);
+  std::uint64_t state = 2024;
+  auto uniform = [&]() {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<Real>(state >> 11) / static_cast<Real>(1ULL << 53);
+  };
+  int inside = 0;
+  for (int q = 0; q < 2000; ++q) {
+    const Vec3 p =
+        Vec3(1, -2, 0.5) + Vec3(3 * uniform() - 1.5, 3 * uniform() - 1.5, 10 * uniform() - 5);
+    inside += cgal.contains(p) ? 1 : 0;
+    EXPECT_NEAR(ours.distance(p), (cgal.closest_point(p) - p).norm(), 1e-12) << "query " << q;
+  }
+  EXPECT_GT(inside, 50);  // both sides of the wall were asked
 }
 
 TEST(SurfaceDistance, NeedsWholeTriangles) {
