@@ -48,13 +48,20 @@ def tight_linear_tolerances():
     return tight
 
 
-def run(*args, cwd=None, mpi_ranks=None):
+# Full-resolution runs of the `long` label: tens of minutes on a loaded core.
+LONG_TIMEOUT = 3 * 3600
+
+
+def run(*args, cwd=None, mpi_ranks=None, timeout=300):
+    """Runs oversea (on mpi_ranks ranks if given); a run longer than
+    `timeout` seconds is killed and fails the test. The long label's full
+    runs pass LONG_TIMEOUT."""
     cmd = [OVERSEA, *map(str, args)]
     env = dict(os.environ)
     if mpi_ranks:
         cmd = [MPIEXEC, "--oversubscribe", "-np", str(mpi_ranks), *cmd]
         env.update(OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
-    return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=300)
+    return subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=timeout)
 
 
 class CliTest(unittest.TestCase):

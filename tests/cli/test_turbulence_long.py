@@ -10,7 +10,7 @@ import shutil
 import tempfile
 import unittest
 
-from test_cli import run
+from test_cli import LONG_TIMEOUT, run
 from test_turbulence import FLAT_PLATE, RESOLVED_CF, SUBOFF, SUBOFF_FULL_SCALE, WALL_FUNCTIONS
 
 
@@ -19,7 +19,7 @@ class FlatPlateLongTest(unittest.TestCase):
         # Measured when this was written: Cf -0.54 %, Cd -0.53 %.
         tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-sst-long-"))
         try:
-            r = run("run", FLAT_PLATE, "--out", tmp / "plate")
+            r = run("run", FLAT_PLATE, "--out", tmp / "plate", timeout=LONG_TIMEOUT)
             self.assertEqual(r.returncode, 0, r.stderr)
             flow = json.loads((tmp / "plate/summary.json").read_text())["flow"]
             self.assertLess(abs(flow["cf_error"]), 0.02, flow)
@@ -36,7 +36,7 @@ class FlatPlateLongTest(unittest.TestCase):
         try:
             for y_plus, case in WALL_FUNCTIONS.items():
                 out = tmp / f"y{y_plus}"
-                r = run("run", case, "--out", out)
+                r = run("run", case, "--out", out, timeout=LONG_TIMEOUT)
                 self.assertEqual(r.returncode, 0, r.stderr)
                 flow = json.loads((out / "summary.json").read_text())["flow"]
                 self.assertLess(abs(flow["cf_at_0p97"] - RESOLVED_CF) / RESOLVED_CF, 0.05, (y_plus, flow))
@@ -54,7 +54,8 @@ class SuboffLongTest(unittest.TestCase):
     def run_case(self, case):
         tmp = pathlib.Path(tempfile.mkdtemp(prefix="oversea-suboff-long-"))
         try:
-            r = run("run", case, "--out", tmp / "out", "--set", "output.vtk=false")
+            r = run("run", case, "--out", tmp / "out", "--set", "output.vtk=false",
+                    timeout=LONG_TIMEOUT)
             self.assertEqual(r.returncode, 0, r.stderr)
             return json.loads((tmp / "out/summary.json").read_text())["flow"]
         finally:
