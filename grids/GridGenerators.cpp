@@ -321,6 +321,7 @@ GeneratedGrid ship_hull(const CaseSection& s, const std::string& name, const Gri
   const std::string wall_note = read_wall_layers(s, f, o);
   o.curvature_weight =
       s.optional<double>("curvature_weight", o.curvature_weight, Range::between(0, 0.95));
+  o.pole_spreading = s.optional<double>("pole_spreading", o.pole_spreading, Range::non_negative());
   o.sides = read_sides(s);
   s.finish();
   return with_note(make_ship_hull_grid(form, o, name), wall_note);

@@ -30,6 +30,8 @@ void validate(const ShipHullGridOptions& o, const std::string& where) {
     m << "n_radial (" << o.n_radial << ") must be 0 (derive from growth_ratio) or positive";
   } else if (!(o.curvature_weight >= 0 && o.curvature_weight < 1)) {
     m << "curvature_weight (" << o.curvature_weight << ") must lie in [0, 1)";
+  } else if (!(std::isfinite(o.pole_spreading) && o.pole_spreading >= 0)) {
+    m << "pole_spreading (" << o.pole_spreading << ") must be 0 (straight offsets) or positive";
   } else {
     return;
   }
@@ -86,6 +88,19 @@ std::vector<Real> section_angles(const ShipHullForm& form, Real x, Index n_whole
   return equal_measure(theta, m, n_whole);
 }
 
+// Offset direction n + lean · r, normalised: r is the unit vector of the
+// wall normal n's part across the axis, so the line turns away from the axis
+// in the plane of n and the axis (0, and the poles, whose normal is the axis:
+// along n). Points on the waterplane (n_z = 0) and on the centreplane
+// (n_y = 0) keep their line in that plane.
+Vec3 leaned_direction(const Vec3& n, Real lean) {
+  const Vec3 across(0, n.y(), n.z());
+  const Real size = across.norm();
+  if (lean == 0 || size == 0)
+    return n;
+  return (n + (lean / size) * across).normalized();
+}
+
 }  // namespace
 
 std::string to_string(HullSides sides) {
@@ -130,20 +145,54 @@ GeneratedGrid make_ship_hull_grid(const ShipHullForm& form, const ShipHullGridOp
     return {form.point(x[i], t), form.normal(x[i], t)};
   };
 
+  // Grid lines marched layer by layer along the leaning directions, taken at
+  // mid-layer (second order in the layer thickness); the first layer along
+  // the exact normal, for y+ and the wall functions. The lean grows linearly
+  // with d so that a ring next to a pole, whose radius grows like d times the
+  // small angle of its normals off the axis, keeps its cells' width in
+  // proportion to the layers' thickness (which grows like d too); a lean
+  // growing like d² left the middle layers nearly as thin as before (on the
+  // demo's grid 0.058 times as wide around as deep, against 0.039 straight
+  // and 0.086 linear).
+  const Index n_radial = layers.n_layers();
+  const Index ring = options.n_around + 1;
+  std::vector<Vec3> lines(static_cast<std::size_t>((n_axial + 1) * ring * (n_radial + 1)));
+  auto line_point = [&](Index i, Index j, Index k) -> Vec3& {
+    return lines[static_cast<std::size_t>((i * ring + k) * (n_radial + 1) + j)];
+  };
+  Real max_turn = 0;  // largest angle between a line and its wall normal [rad]
+  for (Index i = 0; i <= n_axial; ++i) {
+    for (Index k = 0; k < ring; ++k) {
+      const auto [p, n] = wall(i, k_first + k);
+      line_point(i, 0, k) = p;
+      for (Index j = 0; j < n_radial; ++j) {
+        const Real mid = 0.5 * (d[j] + d[j + 1]) / options.outer_distance;  // d / outer_distance
+        const Real lean = j == 0 ? 0.0 : options.pole_spreading * mid;
+        const Vec3 m = leaned_direction(n, lean);
+        line_point(i, j + 1, k) = line_point(i, j, k) + (d[j + 1] - d[j]) * m;
+        max_turn = std::max(max_turn, std::acos(std::clamp(m.dot(n), -1.0, 1.0)));
+      }
+    }
+  }
+
   PolarGridLayout layout;
   layout.n_axial = n_axial;
   layout.n_around = options.n_around;
-  layout.n_radial = layers.n_layers();
+  layout.n_radial = n_radial;
   layout.closed_ring = false;
   layout.first_side_patch = options.sides == HullSides::y_negative ? "centreplane" : "waterplane";
   layout.last_side_patch = options.sides == HullSides::y_positive ? "centreplane" : "waterplane";
-  grid.topology = build_polar_grid(
-      layout,
-      [&](Index i, Index j, Index k) {
-        const auto [p, n] = wall(i, k_first + k);
-        return Vec3(p + d[j] * n);
-      },
-      grid_name, where);
+  try {
+    grid.topology = build_polar_grid(
+        layout, [&](Index i, Index j, Index k) { return line_point(i, j, k); }, grid_name, where);
+  } catch (const InputError& e) {
+    if (options.pole_spreading == 0)
+      throw;
+    std::ostringstream m;
+    m << e.what() << "; or lower pole_spreading (" << options.pole_spreading
+      << "), which leans the lines off the wall normals";
+    throw InputError(m.str());
+  }
 
   // The whole hull, both sides, then its waterplane: the waterline points
   // (k = 0 and n_whole) of every station, joined across.
@@ -181,10 +230,19 @@ GeneratedGrid make_ship_hull_grid(const ShipHullForm& form, const ShipHullGridOp
                << "poles";
   grid.notes.push_back(station_note.str());
   layer_note << "normal layers: " << layers.describe() << " over " << options.outer_distance
-             << " m along the exact wall normals";
+             << " m";
   if (options.n_radial == 0)
     layer_note << " (requested growth ratio <= " << options.growth_ratio << ")";
   grid.notes.push_back(layer_note.str());
+  std::ostringstream offset_note;
+  if (options.pole_spreading == 0) {
+    offset_note << "offsets: straight along the exact wall normals (pole_spreading = 0)";
+  } else {
+    offset_note << "offsets: leaning off the axis by pole_spreading (" << options.pole_spreading
+                << ") x d / outer_distance, the first layer along the wall normal; lines turn up "
+                << "to " << std::setprecision(3) << max_turn * 180 / pi << " deg from it";
+  }
+  grid.notes.push_back(offset_note.str());
   body_note << std::setprecision(6) << "hull surface (both sides): wetted area " << wetted_area
             << " m^2, volume " << volume << " m^3 (form " << form.volume()
             << " m^3), centre of buoyancy (" << cb.x() << ", " << cb.y() << ", " << cb.z()
