@@ -16,16 +16,20 @@
 # upwind: the grids' worst cells (83-86 deg non-orthogonal at the tanker's
 # bow pole and the sail's tip) made the second-order schemes diverge there
 # (linear-upwind at t = 34 s, and at 72 s with dt 0.5 s; the bounded
-# high-resolution scheme at 85 s). So read it for the shape of the
-# interaction, not its digits: the held submarine is pushed down ahead of
-# the bow, sucked up and pitched bow-down as the bow passes, sucked up and
-# pitched bow-up as the stern passes; its axial force peaks at several times
-# its drag. The study (P-runs): vertical disturbance about 0.3-0.5 % of the
-# buoyancy, axial force up to 7 times the drag; here (both halves) 0.84 %
-# and 5.4 times. While the tanker's forebody is over the sail (t = 41-50 s)
-# the loads saw-tooth from step to step by up to 40 kN (the re-assembly of
-# a moving grid; two-body-passing.yaml shows the same), so 1 and 2 ranks,
-# which agree to 0.3 % at the first step and 1 % at the peaks, differ there.
+# high-resolution scheme at 85 s; all with the tanker's grid offset straight
+# along its wall normals, whose outer rings ahead of the bow were slivers:
+# its lines now lean off its axis there, ship-hull pole_spreading, and
+# linear-upwind runs all 140 steps on 1 rank). So read it for the shape of
+# the interaction, not its digits: the held submarine is pushed down ahead
+# of the bow, sucked up and pitched bow-down as the bow passes, sucked up
+# and pitched bow-up as the stern passes; its axial force peaks at several
+# times its drag. The study (P-runs): vertical disturbance about 0.3-0.5 %
+# of the buoyancy, axial force up to 7 times the drag; here (both halves)
+# 0.84 % and 5.4 times. While the tanker's forebody is over the sail (t =
+# 41-50 s) the loads saw-tooth from step to step by up to 40 kN (the
+# re-assembly of a moving grid; two-body-passing.yaml shows the same), so 1
+# and 2 ranks, which agree to 0.3 % at the first step and 1 % at the peaks,
+# differ there.
 # Outputs: history.csv (the submarine's loads in body axes, submarine_X/Z/M,
 # and the clearance), vtk/overset_flow.pvd every 10 steps (Threshold on
 # iblank to hide holes), summary.json, plots/body_loads.png, forces.png.
