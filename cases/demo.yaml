@@ -19,9 +19,9 @@
 # high-resolution scheme at 85 s; all with the tanker's grid offset straight
 # along its wall normals, whose outer rings ahead of the bow were slivers:
 # its lines now lean off its axis there, ship-hull pole_spreading, and
-# linear-upwind runs all 140 steps on 1 rank). So read it for the shape of
-# the interaction, not its digits: the held submarine is pushed down ahead
-# of the bow, sucked up and pitched bow-down as the bow passes, sucked up
+# linear-upwind runs all 140 steps on 1 and 2 ranks). So read it for the
+# shape of the interaction, not its digits: the held submarine is pushed
+# down ahead of the bow, sucked up and pitched bow-down as the bow passes, sucked up
 # and pitched bow-up as the stern passes; its axial force peaks at several
 # times its drag. The study (P-runs): vertical disturbance about 0.3-0.5 %
 # of the buoyancy, axial force up to 7 times the drag; here (both halves)
