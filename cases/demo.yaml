@@ -21,12 +21,12 @@
 # its lines now lean off its axis there, ship-hull pole_spreading, and
 # linear-upwind runs all 140 steps on 1 and 2 ranks). So read it for the
 # shape of the interaction, not its digits: the held submarine is pushed
-# down ahead of the bow, sucked up and pitched bow-down as the bow passes, sucked up
-# and pitched bow-up as the stern passes; its axial force peaks at several
-# times its drag. The study (P-runs): vertical disturbance about 0.3-0.5 %
-# of the buoyancy, axial force up to 7 times the drag; here (both halves)
-# 0.84 % and 5.4 times. While the tanker's forebody is over the sail (t =
-# 41-50 s) the loads saw-tooth from step to step by up to 40 kN (the
+# down ahead of the bow, sucked up and pitched bow-down as the bow passes,
+# sucked up and pitched bow-up as the stern passes; its axial force peaks at
+# several times its drag. The study (P-runs): vertical disturbance about
+# 0.3-0.5 % of the buoyancy, axial force up to 7 times the drag; here (both
+# halves) 0.84 % and 5.4 times. While the tanker's forebody is over the sail
+# (t = 41-50 s) the loads saw-tooth from step to step by up to 40 kN (the
 # re-assembly of a moving grid; two-body-passing.yaml shows the same), so 1
 # and 2 ranks, which agree to 0.3 % at the first step and 1 % at the peaks,
 # differ there.
