@@ -13,12 +13,12 @@
 # centrelines; the sea surface z = 0 a symmetry plane, as in the study).
 #
 # Coarse on purpose (57 000 cells, y+ in the thousands) and first-order
-# upwind: linear-upwind diverges at t = 51 s (27 s with bounded convection)
-# in the tanker grid's thin outer-layer cells ahead of its bow, where the
-# layers offset along the bow's forward-pointing normals crowd onto the
-# centreplane, once the grid's front leaves the background's finest box
-# (with that box extended, at t = 34 s at the sail's trailing edge under
-# the keel). So read it for the shape of the
+# upwind. With the tanker's grid offset straight along its wall normals,
+# linear-upwind diverged at t = 27-51 s in that grid's thin outer-layer
+# cells ahead of its bow, where the layers offset along the bow's
+# forward-pointing normals crowded onto the centreplane; its lines now lean
+# off its axis there (ship-hull pole_spreading), and linear-upwind runs all
+# 140 steps on 1 and 2 ranks. So read it for the shape of the
 # interaction, not its digits: the held submarine is pushed down ahead of
 # the bow, sucked up and pitched bow-down as the bow passes, sucked up and
 # pitched bow-up as the stern passes; its axial force peaks at several times
