@@ -12,22 +12,23 @@
 # of it (140 s at dt 1 s). Half domain (vertical symmetry plane through both
 # centrelines; the sea surface z = 0 a symmetry plane, as in the study).
 #
-# Coarse on purpose (57 000 cells, y+ in the thousands) and first-order
-# upwind. With the tanker's grid offset straight along its wall normals,
-# linear-upwind diverged at t = 27-51 s in that grid's thin outer-layer
-# cells ahead of its bow, where the layers offset along the bow's
-# forward-pointing normals crowded onto the centreplane; its lines now lean
-# off its axis there (ship-hull pole_spreading), and linear-upwind runs all
-# 140 steps on 1 and 2 ranks. So read it for the shape of the
-# interaction, not its digits: the held submarine is pushed down ahead of
-# the bow, sucked up and pitched bow-down as the bow passes, sucked up and
-# pitched bow-up as the stern passes; its axial force peaks at several times
-# its drag. The study (P-runs): vertical disturbance about 0.3-0.5 % of the
-# buoyancy, axial force up to 7 times the drag; here (both halves) 0.84 %
-# and 5.4 times. While the tanker's forebody is over the sail (t = 41-50 s)
-# the loads saw-tooth from step to step by up to 40 kN (the re-assembly of
-# a moving grid; two-body-passing.yaml shows the same), so 1 and 2 ranks,
-# which agree to 0.3 % at the first step and 1 % at the peaks, differ there.
+# Coarse on purpose (57 000 cells, y+ in the thousands), second-order
+# (linear-upwind) convection. (With the tanker's grid offset straight along
+# its wall normals, linear-upwind diverged at t = 27-51 s in that grid's
+# sliver cells ahead of the bow; its lines now lean off its axis there,
+# ship-hull pole_spreading.) Read it for the shape of the interaction, not
+# its digits: the held submarine is pushed down ahead of the bow, sucked up
+# and pitched bow-down as the bow passes, sucked up and pitched bow-up as
+# the stern passes; its axial force peaks at several times its drag.
+# Measured on 2 ranks (half body): Z +122 kN at t = 20 s and -141 kN at
+# 37 s, M -7.45 MN m at 30 s and +5.39 MN m at 95 s, X -112 kN at 30 s
+# against a drag of 11.4 kN once the tanker is far (first-order upwind
+# gave twice that drag, 23.1 kN). The study (P-runs): vertical disturbance
+# about 0.3-0.5 % of the buoyancy, axial force up to 7 times the drag; here
+# (both halves) 0.92 % and 9.8 times. While the tanker's hull is over the
+# sail (t = 36-40 s and 80-90 s) the loads saw-tooth from step to step by
+# up to 90 kN (the re-assembly of a moving grid; two-body-passing.yaml shows
+# the same); 1 and 2 ranks agree to 0.2 % at the peaks.
 # Outputs: history.csv (the submarine's loads in body axes, submarine_X/Z/M,
 # and the clearance), vtk/overset_flow.pvd every 10 steps (Threshold on
 # iblank to hide holes), summary.json, plots/body_loads.png, forces.png.
@@ -123,6 +124,6 @@ bodies:
     grids: [hull, sail]
     motion: {type: constant-velocity, velocity: [0.0, 0.0, 0.0]}
 solver:
-  convection: upwind
+  convection: linear-upwind
 output:
   interval: 10
