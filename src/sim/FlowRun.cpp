@@ -39,6 +39,13 @@ std::string fixed(double v, int precision = 6) {
   return out.str();
 }
 
+// The first-cell y+ range of a wall patch, in summary.json's keys.
+void put_wall_y_plus(const WallYPlusRange& y_plus, Json& j) {
+  j["y_plus_wall_min"] = y_plus.min;
+  j["y_plus_wall_mean"] = y_plus.mean;
+  j["y_plus_wall_max"] = y_plus.max;
+}
+
 // Writes the flow fields of the owned cells of one grid.
 void write_fields(const std::filesystem::path& dir, const std::string& name,
                   const std::vector<Vec3>& points, const LocalMesh& local, const FlowState& state,
@@ -1143,11 +1150,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
         wall_y_plus_at(solver, plate, v.station, flow.fluid.kinematic_viscosity, comm);
     j["cf_at_0p97"] = cf;
     j["cd_plate"] = cd;
-    const WallYPlusRange y_plus =
-        wall_y_plus_range(solver, plate, flow.fluid.kinematic_viscosity, comm);
-    j["y_plus_wall_min"] = y_plus.min;
-    j["y_plus_wall_mean"] = y_plus.mean;
-    j["y_plus_wall_max"] = y_plus.max;
+    put_wall_y_plus(wall_y_plus_range(solver, plate, flow.fluid.kinematic_viscosity, comm), j);
     std::string compared;
     if (v.reference_cf > 0) {
       j["reference_cf"] = v.reference_cf;
@@ -1186,9 +1189,7 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
     j["resistance_n"] = (fp + fv).dot(along);
     const WallYPlusRange y_plus =
         wall_y_plus_range(solver, hull, flow.fluid.kinematic_viscosity, comm);
-    j["y_plus_wall_min"] = y_plus.min;
-    j["y_plus_wall_mean"] = y_plus.mean;
-    j["y_plus_wall_max"] = y_plus.max;
+    put_wall_y_plus(y_plus, j);
     auto percent = [&](const char* key) { return fixed(100 * j.at(key).number(), 3) + " %"; };
     std::string line = "resistance: Ct " + fixed(ct, 5) + " = friction " +
                        fixed(j.at("ct_friction").number(), 5) + " + pressure " +
