@@ -490,6 +490,7 @@ class Assembler {
     out.status.resize(n_grids());
     out.receptor_index.resize(n_grids());
     out.search_hints.resize(n_grids());
+    out.outranked.resize(n_grids());
     out.statistics.resize(n_grids());
     std::vector<Vec3> stencil;
     std::vector<Real> weights;
@@ -613,6 +614,22 @@ class Assembler {
       s.seconds = w.seconds;
       out.status[g] = w.status;
       out.search_hints[g] = w.best;
+    }
+    // After all statuses: a field cell is outranked where the best other
+    // grid's cell at its centre is field too and ranks above it (by any
+    // margin, the first grid listed on a tie).
+    for (int g = 0; g < n_grids(); ++g) {
+      const GridWork& w = m_work[g];
+      out.outranked[g].assign(static_cast<std::size_t>(w.n_cells()), 0);
+      for (Index c = 0; c < w.n_cells(); ++c) {
+        const CellRef& b = w.best[c];
+        if (w.status[c] != CellStatus::field || !b.valid() ||
+            m_work[b.grid].status[b.cell] != CellStatus::field)
+          continue;
+        const Index d = static_cast<Index>(b.cell);
+        out.outranked[g][c] =
+            ranks_above(b.grid, d, g, c) || (!ranks_above(g, c, b.grid, d) && b.grid < g);
+      }
     }
     return out;
   }

@@ -20,7 +20,10 @@ struct AssemblyOptions {
   /// compared, so 2-D grids (one cell thick) must share the same thickness.
   bool implicit_hole_cutting = true;
   /// A cell defers to another grid only if that grid's cell is smaller by this
-  /// factor, so grids of equal resolution do not flip cells back and forth.
+  /// factor in volume. Just below 1 each point goes to the finer grid and the
+  /// overlap is minimal, so grids of equal resolution do not flip cells back
+  /// and forth; smaller values widen the overlap (0.25: each grid solves until
+  /// the other is twice as fine in each direction of a 2-D grid).
   Real volume_ratio_margin = 0.999;
   /// Linear weights outside [min_weight, max_weight] fall back to inverse
   /// distance weights (they would amplify noise in the donor values).

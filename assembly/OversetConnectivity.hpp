@@ -54,6 +54,13 @@ struct OversetConnectivity {
   /// as search hints after a small motion.
   std::vector<std::vector<CellRef>> search_hints;
 
+  /// Per grid, per cell: 1 for a field cell where another grid's field cell
+  /// contains its centre and ranks above it (higher priority, else smaller,
+  /// by any margin; the grid listed first on a tie). Both grids solve there
+  /// (overlaps wider than minimal, see volume_ratio_margin), but the point
+  /// is the other grid's: a wall the two share is integrated on that one.
+  std::vector<std::vector<char>> outranked;
+
   std::vector<GridStatistics> statistics;  ///< per grid
   Real seconds = 0;                        ///< wall time of the whole assembly [s]
 

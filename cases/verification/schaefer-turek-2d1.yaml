@@ -15,6 +15,10 @@
 # rows, which leaked 1.7 % of the fringe's flux): cD 5.550, cL 0.01053,
 # dp 0.11637, wake 0.0805 m, and refining the grids did not help (cD 5.538).
 # The background's fringe now balances to 1.5e-4 of its flux.
+# With a wider overlap, --set assembly.volume_ratio_margin=0.25 (2026-12-14;
+# the default, 0.999, gives the figures above), converged in 1728
+# iterations: cD 5.5796, cL 0.01053, dp 0.11737 Pa, wake 0.08420 m, all four
+# inside; with 0.125: 5.5778, 0.01076, 0.11727, 0.08498 m.
 # Fast version: --set time.steps=50
 # summary.json: flow.cd, flow.cl, flow.delta_p, flow.recirculation_length
 name: schaefer-turek-2d1

@@ -243,7 +243,7 @@ void read_vectors(BinaryReader& in, std::vector<Vec3>& v, const std::string& nam
 }  // namespace
 
 void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
-  out.tag("pimple-state-v2");
+  out.tag("pimple-state-v3");
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_cells()));
   out.value(static_cast<std::int64_t>(m_mesh.topology.n_faces()));
   out.value(static_cast<std::int64_t>(m_steps_taken));
@@ -278,10 +278,11 @@ void PimpleSolver::write_checkpoint(BinaryWriter& out) const {
   out.vector(m_overset.donor_offsets);
   out.vector(m_overset.donors);
   out.vector(m_overset.weights);
+  out.vector(m_overset.outranked);
 }
 
 void PimpleSolver::read_checkpoint(BinaryReader& in) {
-  in.expect_tag("pimple-state-v2");
+  in.expect_tag("pimple-state-v3");
   const auto cells = in.value<std::int64_t>();
   const auto faces = in.value<std::int64_t>();
   if (cells != m_mesh.topology.n_cells() || faces != m_mesh.topology.n_faces()) {
@@ -332,6 +333,7 @@ void PimpleSolver::read_checkpoint(BinaryReader& in) {
     in.vector<Index>();
     in.vector<Index>();
     in.vector<Real>();
+    in.vector<char>();
     return;
   }
   in.vector_into(m_overset.role, "overset roles");
@@ -339,11 +341,14 @@ void PimpleSolver::read_checkpoint(BinaryReader& in) {
   m_overset.donor_offsets = in.vector<Index>();
   m_overset.donors = in.vector<Index>();
   m_overset.weights = in.vector<Real>();
+  m_overset.outranked = in.vector<char>();
   const auto n = static_cast<Index>(g.n_cells);
   bool consistent = m_overset.donor_offsets.size() == m_overset.receptors.size() + 1 &&
                     m_overset.donor_offsets.front() == 0 &&
                     m_overset.donor_offsets.back() == static_cast<Index>(m_overset.donors.size()) &&
-                    m_overset.weights.size() == m_overset.donors.size();
+                    m_overset.weights.size() == m_overset.donors.size() &&
+                    (m_overset.outranked.empty() ||
+                     m_overset.outranked.size() == static_cast<std::size_t>(g.n_cells));
   for (const Index c : m_overset.receptors)
     consistent = consistent && c >= 0 && c < g.n_owned_cells;
   for (const Index c : m_overset.donors)
@@ -946,9 +951,11 @@ void PimpleSolver::integrate_patch(Index p, const Vec3& about, Vec3& pressure_fo
   for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
     const Index o = g.owner[f];
     // A wall under another grid's region is that grid's to integrate: only
-    // faces of field cells count, so a surface covered by two grids (a hull
-    // under a sail grid) is counted once, and never from a hole's values.
-    if (!m_overset.is_field(o))
+    // faces of field cells no other grid outranks count, so a surface
+    // covered by two grids (a hull under a sail grid) is counted once, also
+    // where a wide overlap leaves both grids' cells field, and never from a
+    // hole's values.
+    if (!m_overset.is_best_field(o))
       continue;
     const Index b = g.boundary_index(f);
     // S_f points out of the fluid, into the body: the pressure pushes along it.

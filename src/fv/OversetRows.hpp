@@ -31,8 +31,16 @@ struct OversetRows {
   std::vector<std::int32_t> zone;
   std::int32_t n_zones = 1;
 
+  /// Per local cell, 1 for a field cell another grid's field cell outranks
+  /// (assembly's OversetConnectivity::outranked); empty means none.
+  std::vector<char> outranked;
+
   bool empty() const { return receptors.empty() && role.empty(); }
   bool is_field(Index c) const { return role.empty() || role[c] == OversetRole::field; }
+  /// Whether cell c's values are the solution at its point: a field cell no
+  /// other grid outranks. Forces integrate the walls of these cells only, so
+  /// a wall two grids share counts once; probes sample them.
+  bool is_best_field(Index c) const { return is_field(c) && (outranked.empty() || !outranked[c]); }
 };
 
 /// iblank of the first `n` local cells, as `oversea mesh` writes it: 1

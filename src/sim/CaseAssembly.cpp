@@ -20,6 +20,8 @@ AssemblyOptions read_assembly_options(const CaseSection& root) {
     o.fringe_layers = s->optional<int>("fringe_layers", o.fringe_layers, Range::between(1, 4));
     o.max_orphans = s->optional<int>("max_orphans", o.max_orphans, Range::non_negative());
     o.implicit_hole_cutting = s->optional<bool>("implicit_hole_cutting", o.implicit_hole_cutting);
+    o.volume_ratio_margin = s->optional<double>("volume_ratio_margin", o.volume_ratio_margin,
+                                                Range::between(0.01, 1.0));
     o.interpolation_degree =
         s->choice("interpolation", {"linear", "quadratic"}, "linear") == "quadratic" ? 2 : 1;
     o.contact_clearance =

@@ -20,10 +20,11 @@ Vec3 VelocitySampler::operator()(const Vec3& x) const {
   double best = std::numeric_limits<double>::max();
   Index cell = -1;
   // On overset grids only cells the flow equations solve count: holes keep
-  // stale values and receptors' gradients reach into holes.
+  // stale values and receptors' gradients reach into holes. Where two grids
+  // both solve (a wide overlap), the one that resolves the point does.
   const OversetRows& overset = m_solver.overset();
   for (Index c = 0; c < g.n_owned_cells; ++c) {
-    if (!overset.is_field(c))
+    if (!overset.is_best_field(c))
       continue;
     const double d = (g.cell_centre[c] - x).squaredNorm();
     if (d < best)

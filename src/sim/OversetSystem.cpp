@@ -83,6 +83,12 @@ OversetRows overset_rows(const OversetConnectivity& connectivity,
       ++g;
     rows.zone[c] = static_cast<std::int32_t>(g);
     const CellStatus s = connectivity.status[g][static_cast<std::size_t>(id - cell_offset[g])];
+    if (!connectivity.outranked.empty() &&
+        connectivity.outranked[g][static_cast<std::size_t>(id - cell_offset[g])]) {
+      if (rows.outranked.empty())
+        rows.outranked.assign(static_cast<std::size_t>(t.n_cells()), 0);
+      rows.outranked[c] = 1;
+    }
     if (s == CellStatus::receptor)
       rows.role[c] = OversetRole::receptor;
     else if (s == CellStatus::hole || s == CellStatus::orphan)

@@ -306,6 +306,38 @@ class MovingGridTest(unittest.TestCase):
         for a, b in zip(*parts):
             self.assertAlmostEqual(a, b, delta=1e-6 * max(parts[0]))
 
+    def test_a_wider_overlap_smooths_a_moving_bodys_pressure_force(self):
+        # The ship of two-body-passing alone, moving over the background:
+        # its pressure drag jumps at the steps the background's fringe moves.
+        # With the default margin (0.25) each grid keeps its field cells
+        # until the other's are four times smaller, and the step-to-step
+        # second difference of the drag after step 50 has 0.45 times the RMS
+        # it has with the minimal overlap (0.999), as measured (0.0068
+        # against 0.0152); the mean drag moves by 0.8 %.
+        text = (SOURCE / "cases/verification/two-body-passing.yaml").read_text()
+        start, end = text.index("  - name: submarine"), text.index("\nflow:") + 1
+        case = self.tmp / "ship-alone.yaml"
+        case.write_text(text[:start] + text[end:])
+
+        def drag(margin):
+            out = self.tmp / f"margin{margin}"
+            r = run("run", case, "--out", out, "--set", "output.vtk=false",
+                    "--set", "time.steps=150",
+                    "--set", f"assembly.volume_ratio_margin={margin}")
+            self.assertEqual(r.returncode, 0, r.stderr)
+            rows = (out / "history.csv").read_text().splitlines()
+            col = rows[0].split(",").index("force_pressure_x_ship/wall")
+            return [float(row.split(",")[col]) for row in rows[1:]][50:]
+
+        def rms_second_difference(f):
+            d2 = [f[i + 1] - 2 * f[i] + f[i - 1] for i in range(1, len(f) - 1)]
+            return (sum(x * x for x in d2) / len(d2)) ** 0.5
+
+        wide, minimal = drag(0.25), drag(0.999)
+        self.assertLess(rms_second_difference(wide), 0.6 * rms_second_difference(minimal))
+        mean_wide, mean_minimal = sum(wide) / len(wide), sum(minimal) / len(minimal)
+        self.assertAlmostEqual(mean_wide, mean_minimal, delta=0.02 * abs(mean_minimal))
+
     def test_bodies_in_contact_stop_the_run_or_are_refused(self):
         case = SOURCE / "cases/verification/two-body-passing.yaml"
         # On a collision course, stopped at 0.1 m with exit status 4.

@@ -267,28 +267,39 @@ class OversetTest(unittest.TestCase):
         # stair-stepped at the background's cell size (one cell at each end
         # of the patch is 1.25 % of the wall), hence 2 %; counting the shared
         # quarter twice, or the background's hole values, would give +25 % or
-        # more.
+        # more. Where both grids solve over the patch (a wide overlap, or no
+        # implicit hole cutting at all) the patch, finer, still has the wall
+        # (a margin of 0.25 gave +11 % before field cells could be outranked).
         case = SOURCE / "cases/verification/channel-wall-overset.yaml"
         text = case.read_text()
         single = self.tmp / "single.yaml"
         start, end = text.index("  - name: patch"), text.index("\nflow:")
         single.write_text(text[:start] + text[end + 1:])
-        drag = {}
-        for name, path in (("overset", case), ("single", single)):
-            out = self.tmp / name
-            r = run("run", path, "--out", out)
+        drag, top = {}, {}
+        wide = ("--set", "assembly.volume_ratio_margin=0.1")
+        both = ("--set", "assembly.implicit_hole_cutting=false")
+        for name, path, extra, ranks in (("overset", case, (), None), ("single", single, (), None),
+                                         ("wide", case, wide, None), ("both", case, both, None),
+                                         ("wide on 2 ranks", case, wide, 2)):
+            out = self.tmp / name.replace(" ", "-")
+            r = run("run", path, "--out", out, *extra, mpi_ranks=ranks)
             self.assertEqual(r.returncode, 0, r.stderr)
             rows = (out / "history.csv").read_text().splitlines()
             last = dict(zip(rows[0].split(","), map(float, rows[-1].split(","))))
             # Patches are "<grid>/<patch>" on a composite grid, "<patch>" alone.
             drag[name] = sum(v for k, v in last.items()
                              if k.startswith("force_viscous_x_") and k.endswith("y_min"))
-            top = sum(v for k, v in last.items()
-                      if k.startswith("force_viscous_x_") and k.endswith("y_max"))
+            top[name] = sum(v for k, v in last.items()
+                            if k.startswith("force_viscous_x_") and k.endswith("y_max"))
         self.assertGreater(drag["single"], 0.0)
-        self.assertAlmostEqual(drag["overset"] / drag["single"], 1.0, delta=0.02)
-        # The top wall is on one grid only: the same in both runs.
-        self.assertAlmostEqual(top / drag["single"], 1.0, delta=0.01)
+        for name in ("overset", "wide", "both"):
+            self.assertAlmostEqual(drag[name] / drag["single"], 1.0, delta=0.02, msg=name)
+        # Which cells are outranked is decided on whole grids: two ranks give
+        # the one-rank split between the grids.
+        self.assertAlmostEqual(drag["wide on 2 ranks"], drag["wide"], delta=1e-6 * drag["wide"])
+        # The top wall is on one grid only: the same in every run.
+        for name in ("overset", "wide", "both"):
+            self.assertAlmostEqual(top[name] / top["single"], 1.0, delta=0.01, msg=name)
 
 
 if __name__ == "__main__":

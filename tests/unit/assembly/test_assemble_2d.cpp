@@ -3,6 +3,7 @@
 // Cartesian background.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -204,6 +205,60 @@ TEST(Assemble2D, ImplicitHoleCuttingShrinksTheOverlap) {
     test::expect_fringe_depth(grids[1], k->status[1], 2);
     test::expect_valid_stencils(grids, *k, linear_2d, 1e-10);
   }
+}
+
+TEST(Assemble2D, SmallerVolumeRatioMarginWidensTheOverlap) {
+  const CylinderCase c;
+  const std::vector<OversetGrid> grids = c.grids();
+  const OversetConnectivity finer_wins = assemble(grids);
+  AssemblyOptions wider;
+  wider.volume_ratio_margin = 0.1;
+  const OversetConnectivity much_finer_wins = assemble(grids, wider);
+  AssemblyOptions explicit_only;
+  explicit_only.implicit_hole_cutting = false;
+  const OversetConnectivity by_bodies = assemble(grids, explicit_only);
+
+  const auto overlap = [](const OversetConnectivity& k) {
+    return k.statistics[0].overlap_volume + k.statistics[1].overlap_volume;
+  };
+  std::printf(
+      "[overlap] margin 0.999 %.4f, 0.1 %.4f, bodies only %.4f m^3; "
+      "background holes %d / %d\n",
+      overlap(finer_wins), overlap(much_finer_wins), overlap(by_bodies),
+      finer_wins.statistics[0].n_hole, much_finer_wins.statistics[0].n_hole);
+  // A cell now defers only to a grid whose cell is ten times smaller, so
+  // each grid keeps more of the annulus: the background is cut closer to the
+  // cylinder and the O-grid's outer cells, larger than the background's,
+  // stay field.
+  EXPECT_GT(overlap(much_finer_wins), 1.3 * overlap(finer_wins));
+  EXPECT_LT(overlap(much_finer_wins), overlap(by_bodies));
+  EXPECT_LT(much_finer_wins.statistics[0].n_hole, finer_wins.statistics[0].n_hole);
+  EXPECT_GT(much_finer_wins.statistics[0].n_hole, much_finer_wins.statistics[0].n_body_hole);
+  // Where both grids now solve, the O-grid's cells (the smaller ones) stand
+  // for the point: every outranked cell is a background field cell whose
+  // centre lies in a smaller O-grid field cell, and the O-grid has none.
+  const auto count = [](const std::vector<char>& flags) {
+    return std::count(flags.begin(), flags.end(), char{1});
+  };
+  const std::vector<char>& outranked = much_finer_wins.outranked[0];
+  std::printf("[outranked] background cells: margin 0.999 %td, 0.1 %td\n",
+              count(finer_wins.outranked[0]), count(outranked));
+  EXPECT_EQ(count(much_finer_wins.outranked[1]), 0);
+  EXPECT_GT(count(outranked), count(finer_wins.outranked[0]) + 50);
+  for (Index cell = 0; cell < c.background->topology.n_cells(); ++cell) {
+    if (!outranked[cell])
+      continue;
+    const CellRef& d = much_finer_wins.search_hints[0][cell];
+    ASSERT_EQ(much_finer_wins.status[0][cell], CellStatus::field) << "background cell " << cell;
+    ASSERT_EQ(d.grid, 1);
+    EXPECT_EQ(much_finer_wins.status[1][d.cell], CellStatus::field);
+    EXPECT_LT(c.ogrid->geometry.cell_volume[d.cell], c.background->geometry.cell_volume[cell]);
+  }
+  // The fringes keep their depth and the stencils their exactness.
+  EXPECT_TRUE(much_finer_wins.orphans.empty());
+  test::expect_fringe_depth(grids[0], much_finer_wins.status[0], 2);
+  test::expect_fringe_depth(grids[1], much_finer_wins.status[1], 2);
+  test::expect_valid_stencils(grids, much_finer_wins, linear_2d, 1e-10);
 }
 
 TEST(Assemble2D, OGridStickingOutOfTheBackgroundLeavesOrphans) {
