@@ -5,6 +5,14 @@
 # v = -cos(pi x) sin(pi y), p = sin(pi x) sin(pi y) on the unit square, 2-D,
 # exact velocity on the walls, forcing from the momentum equations, nu = 0.05
 # (Re ~ 20). Three grids, 32^2 to 128^2, each solved to residuals < 1e-10.
+# Measured (2026-12-14): orders u L2 1.966, u Linf 1.960, p L2 2.030, p Linf
+# 1.763. The largest p error is in the corner cell at x = 1, y = 0 (the
+# coarse end of x's stretching beside y's finest cells), and its order rises
+# with the grid: one level finer (64^2 to 256^2: --set
+# grids.box.generator.cells=[64,64,1] --set
+# grids.box.generator.stretching.x.growth_ratio=1.014889157 --set
+# grids.box.generator.stretching.y.first_cell_height=0.0075, 24 min) gives
+# p Linf 1.792 (errors 1.760e-3, 5.185e-4, 1.497e-4), u Linf 1.981, p L2 2.016.
 # Fast version: --set grids.box.generator.cells=[8,8,1]
 # summary.json: flow.observed_order_u_l2, flow.observed_order_p_l2 (and _linf)
 name: mms-steady-stretched
