@@ -309,8 +309,8 @@ class MovingGridTest(unittest.TestCase):
     def test_a_wider_overlap_smooths_a_moving_bodys_pressure_force(self):
         # The ship of two-body-passing alone, moving over the background:
         # its pressure drag jumps at the steps the background's fringe moves.
-        # With the default margin (0.25) each grid keeps its field cells
-        # until the other's are four times smaller, and the step-to-step
+        # With a margin of 0.25 each grid keeps its field cells until the
+        # other's are four times smaller, and the step-to-step
         # second difference of the drag after step 50 has 0.45 times the RMS
         # it has with the minimal overlap (0.999), as measured (0.0068
         # against 0.0152); the mean drag moves by 0.8 %.

@@ -227,9 +227,8 @@ TEST(Assemble2D, SmallerVolumeRatioMarginWidensTheOverlap) {
       overlap(finer_wins), overlap(much_finer_wins), overlap(by_bodies),
       finer_wins.statistics[0].n_hole, much_finer_wins.statistics[0].n_hole);
   // A cell now defers only to a grid whose cell is ten times smaller, so
-  // each grid keeps more of the annulus: the background is cut closer to the
-  // cylinder and the O-grid's outer cells, larger than the background's,
-  // stay field.
+  // the background keeps more of the annulus: it is cut closer to the
+  // cylinder (the O-grid's cells are all smaller than its own).
   EXPECT_GT(overlap(much_finer_wins), 1.3 * overlap(finer_wins));
   EXPECT_LT(overlap(much_finer_wins), overlap(by_bodies));
   EXPECT_LT(much_finer_wins.statistics[0].n_hole, finer_wins.statistics[0].n_hole);
