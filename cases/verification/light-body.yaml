@@ -38,7 +38,10 @@ bodies:
       corrector: newton
       added_mass: [0.0785398, 0.0, 0.0785398, 0.0, 0.0, 0.0]
       min_correctors: 2
-      max_correctors: 4
+      # The first step, an impulsive start, takes the most: with the walls'
+      # second-order shear (2026-12-15) its fourth corrector moved the body
+      # 1.01e-6 m, just over position_tolerance (1e-6); later steps take 2.
+      max_correctors: 5
       fluid_iterations: 2
 flow:
   kinematic_viscosity: 0.1

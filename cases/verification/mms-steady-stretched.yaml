@@ -5,19 +5,20 @@
 # v = -cos(pi x) sin(pi y), p = sin(pi x) sin(pi y) on the unit square, 2-D,
 # exact velocity on the walls, forcing from the momentum equations, nu = 0.05
 # (Re ~ 20). Three grids, 32^2 to 128^2, each solved to residuals < 1e-10.
-# Measured (2026-12-14): orders u L2 1.966, u Linf 1.960, p L2 2.030, p Linf
-# 1.763. The largest p error is in the corner cell at x = 1, y = 0 (the
-# coarse end of x's stretching beside y's finest cells), and its order rises
-# with the grid: one level finer (64^2 to 256^2: --set
-# grids.box.generator.cells=[64,64,1] --set
+# Measured (2026-12-15, with the walls' second-order viscous flux,
+# solver.second_order_wall_gradient): orders u L2 1.968, u Linf 1.973, p L2
+# 2.042, p Linf 1.832 (p errors 4.88e-3, 1.37e-3, 3.86e-4); one level finer
+# (64^2 to 256^2: --set grids.box.generator.cells=[64,64,1] --set
 # grids.box.generator.stretching.x.growth_ratio=1.014889157 --set
-# grids.box.generator.stretching.y.first_cell_height=0.0075, 24 min) gives
-# p Linf 1.792 (errors 1.760e-3, 5.185e-4, 1.497e-4), u Linf 1.981, p L2 2.016.
-# What holds it below 2 is the walls' viscous flux: the wall-normal
-# derivative (u_b - u_P)/d is first order at the face. With the exact flux
-# substituted at the walls (a scratch experiment, 16^2 to 128^2 with the
-# stretching kept) p Linf's order was 2.11, 2.09, 1.98 against 1.70, 1.73,
-# 1.76; a second-order wall derivative needs the next cell off the wall.
+# grids.box.generator.stretching.y.first_cell_height=0.0075 --set
+# time.steps=12000, 13 min) u L2 1.981, u Linf 1.985, p L2 2.022, p Linf
+# 1.842 (p errors 1.374e-3, 3.858e-4, 1.076e-4). The largest p error is in
+# the wall cells at x = 1 next to y = 0 (the coarse end of x's stretching
+# beside y's finest cells). With the two-point wall derivative (u_b - u_P)/d
+# instead, first order at the face, p Linf's order was 1.763 here and 1.792
+# one level finer; with the exact wall flux substituted (a scratch
+# experiment, 16^2 to 128^2) 2.11, 2.09, 1.98 per refinement, against 1.82,
+# 1.83, 1.83 now: the quadratic's O(h^2) flux error still shows.
 # Fast version: --set grids.box.generator.cells=[8,8,1]
 # summary.json: flow.observed_order_u_l2, flow.observed_order_p_l2 (and _linf)
 name: mms-steady-stretched

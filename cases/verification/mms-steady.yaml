@@ -3,6 +3,14 @@
 # v = -cos(pi x) sin(pi y), p = sin(pi x) sin(pi y) on the unit square, 2-D,
 # exact velocity on the walls, forcing from the momentum equations, nu = 0.05
 # (Re ~ 20). Three grids, 32^2 to 128^2, each solved to residuals < 1e-10.
+# Measured (2026-12-15, walls' viscous flux second order): orders u L2
+# 1.855, u Linf 1.852, p L2 2.025, p Linf 2.025. The u errors (L2 1.256e-4,
+# 3.73e-5, 1.03e-5) are 4.6 times smaller than with the two-point wall
+# derivative (solver.second_order_wall_gradient=false: 4.73e-5 at 128^2,
+# orders 1.975, 1.988, 2.045, 2.047), whose largest error was in the wall
+# cells; what is left is the interior's, its order still rising (1.75, 1.86
+# per refinement). The p error, smooth and largest at the centre, is
+# 9.0e-5 against 4.8e-5: the two-point wall error had partly cancelled it.
 # Fast version: --set grids.box.generator.cells=[8,8,1]
 # summary.json: flow.observed_order_u_l2, flow.observed_order_p_l2 (and _linf)
 name: mms-steady

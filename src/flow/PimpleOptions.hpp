@@ -31,6 +31,12 @@ struct PimpleOptions {
   /// pressure solve (balance_fringe_fluxes), so that the interpolation
   /// between grids puts no net mass into the pressure equation.
   bool overset_mass_correction = false;
+  /// Laminar runs: the wall shear (and every fixed-velocity face's viscous
+  /// flux) from a one-sided second-order derivative through the next cell
+  /// off the wall (add_second_order_wall_flux), in the momentum equations
+  /// and in the forces alike. With a turbulence model the walls keep the
+  /// two-point difference, on which the wall functions are defined.
+  bool second_order_wall_gradient = true;
   Real velocity_relaxation = 1.0;  ///< implicit, on the momentum matrix
   Real pressure_relaxation = 1.0;  ///< explicit, on p after each outer iteration
   Real outer_tolerance = 1e-6;     ///< stop outer iterations when all residuals are below it

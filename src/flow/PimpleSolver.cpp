@@ -520,6 +520,8 @@ OuterIterationReport PimpleSolver::outer_iteration(Real dt, bool transient, bool
     if (m_options.bounded_convection)
       subtract_net_outflow(g, relative_flux, m);
     add_diffusion(g, nu, u, grad_u, m);
+    if (second_order_walls())
+      add_second_order_wall_flux(g, nu, u, m);
     if (m_body_force) {
       for (Index c = 0; c < n; ++c)
         m.source[c] += g.volume[c] * m_body_force(g.cell_centre[c])[i];
@@ -911,6 +913,21 @@ void PimpleSolver::move_rigidly(const RigidTransform& step, const std::vector<Re
     update_mesh_flux();
 }
 
+std::array<Index, 2> PimpleSolver::second_order_wall_faces() const {
+  std::array<Index, 2> count{0, 0};
+  const FvGeometry& g = m_geometry;
+  for (std::size_t p = 0; p < g.patches.size(); ++p) {
+    if (m_state.velocity[0].bcs[p].kind != BcKind::fixed_value)
+      continue;
+    const Patch& patch = g.patches[p];
+    count[1] += patch.n_faces;
+    for (Index f = patch.first_face; second_order_walls() && f < patch.first_face + patch.n_faces;
+         ++f)
+      count[0] += g.wall_second_cell[g.boundary_index(f)] >= 0 ? 1 : 0;
+  }
+  return count;
+}
+
 void PimpleSolver::set_eddy_viscosity(const std::vector<Real>& face_nu_t) {
   if (!face_nu_t.empty() && face_nu_t.size() != static_cast<std::size_t>(m_geometry.n_faces)) {
     throw std::logic_error("PimpleSolver::set_eddy_viscosity: " + std::to_string(face_nu_t.size()) +
@@ -965,7 +982,9 @@ void PimpleSolver::integrate_patch(Index p, const Vec3& about, Vec3& pressure_fo
     const Vec3 offset = g.delta[f] - g.delta[f].dot(n) * n;
     Vec3 du;
     for (int i = 0; i < 3; ++i) {
-      du[i] = m_state.velocity[i].cells[o] - m_state.velocity[i].boundary[b];
+      // −d·∇u at the face, as the momentum equations take it.
+      du[i] = second_order_walls() ? -wall_difference(g, m_state.velocity[i], f)
+                                   : m_state.velocity[i].cells[o] - m_state.velocity[i].boundary[b];
       if (offset_cells)
         du[i] += grad[i][o].dot(offset);
     }

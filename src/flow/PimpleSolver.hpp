@@ -120,6 +120,10 @@ class PimpleSolver {
   void set_eddy_viscosity(const std::vector<Real>& face_nu_t);
   /// The face eddy viscosity in use (empty: laminar) [m²/s].
   const std::vector<Real>& face_eddy_viscosity() const { return m_face_eddy_viscosity; }
+  /// This rank's fixed-velocity boundary faces, and those of them whose
+  /// viscous flux is second order (add_second_order_wall_flux: laminar runs,
+  /// orthogonal wall cells): {second order, all}.
+  std::array<Index, 2> second_order_wall_faces() const;
   /// Attaches a turbulence model, called at the end of every outer iteration.
   void set_turbulence(TurbulenceStep step) { m_turbulence = std::move(step); }
 
@@ -194,6 +198,11 @@ class PimpleSolver {
   std::vector<ZoneMassBalance> m_fringe_balance;
 
   void update_boundaries();
+  /// Whether walls take the second-order derivative: laminar runs only
+  /// (no turbulence model and no eddy viscosity given).
+  bool second_order_walls() const {
+    return m_options.second_order_wall_gradient && !m_turbulence && m_face_eddy_viscosity.empty();
+  }
   /// Mesh-motion fluxes of the pending step from the swept volumes.
   void update_mesh_flux();
   void integrate_patch(Index p, const Vec3& about, Vec3& pressure_force, Vec3& viscous_force,

@@ -10,6 +10,71 @@ Vec3 non_orthogonal_part(const Vec3& area, const Vec3& delta) {
   return area - delta * (area.dot(area) / delta.dot(area));
 }
 
+namespace {
+
+// A second cell is used only if its face is within about 45° of opposite the
+// boundary face, the owner and the second cell lie on the face normal to
+// 1/1000 of the centroid's distance, and the second cell's centroid lies
+// clearly beyond the owner: closer than 1.5 d_f the quadratic's weights grow
+// without bound.
+constexpr Real opposite_face_cosine = -0.7;
+constexpr Real orthogonality_tolerance = 1e-3;
+constexpr Real min_second_position = 1.5;
+
+void find_wall_second_cells(FvGeometry& fv) {
+  const Index n_boundary = fv.n_faces - fv.n_internal_faces;
+  fv.wall_second_cell.assign(n_boundary, -1);
+  fv.wall_second_face.assign(n_boundary, -1);
+  fv.wall_second_position.assign(n_boundary, 0.0);
+  // Internal faces of each owned cell, as a compressed list.
+  std::vector<Index> start(fv.n_owned_cells + 1, 0);
+  for (Index f = 0; f < fv.n_internal_faces; ++f) {
+    ++start[fv.owner[f] + 1];
+    if (fv.neighbour[f] < fv.n_owned_cells)
+      ++start[fv.neighbour[f] + 1];
+  }
+  for (Index c = 0; c < fv.n_owned_cells; ++c)
+    start[c + 1] += start[c];
+  std::vector<Index> faces(start.back()), fill(start.begin(), start.end() - 1);
+  for (Index f = 0; f < fv.n_internal_faces; ++f) {
+    faces[fill[fv.owner[f]]++] = f;
+    if (fv.neighbour[f] < fv.n_owned_cells)
+      faces[fill[fv.neighbour[f]]++] = f;
+  }
+  for (Index f = fv.n_internal_faces; f < fv.n_faces; ++f) {
+    const Index p = fv.owner[f];
+    const Vec3 n = fv.area[f] / fv.area_magnitude[f];
+    const Vec3& d = fv.delta[f];
+    const Real tolerance = orthogonality_tolerance * d.norm();
+    if ((d - d.dot(n) * n).norm() > tolerance)
+      continue;
+    Index best = -1;
+    Real best_cosine = opposite_face_cosine;
+    for (Index k = start[p]; k < start[p + 1]; ++k) {
+      const Index g = faces[k];
+      // Outward from p.
+      const Vec3 out = (fv.owner[g] == p ? 1.0 : -1.0) * fv.area[g] / fv.area_magnitude[g];
+      const Real cosine = out.dot(n);
+      if (cosine < best_cosine) {
+        best_cosine = cosine;
+        best = g;
+      }
+    }
+    if (best < 0)
+      continue;
+    const Index second = fv.owner[best] == p ? fv.neighbour[best] : fv.owner[best];
+    const Real position = (fv.face_centre[f] - fv.cell_centre[second]).dot(d) / d.dot(d);
+    const Vec3 off_line = fv.face_centre[f] - position * d - fv.cell_centre[second];
+    if (position < min_second_position || off_line.norm() > tolerance)
+      continue;
+    fv.wall_second_cell[fv.boundary_index(f)] = second;
+    fv.wall_second_face[fv.boundary_index(f)] = best;
+    fv.wall_second_position[fv.boundary_index(f)] = position;
+  }
+}
+
+}  // namespace
+
 FvGeometry make_fv_geometry(const LocalMesh& mesh) {
   const MeshTopology& t = mesh.topology;
   const MeshGeometry& g = mesh.geometry;
@@ -51,6 +116,7 @@ FvGeometry make_fv_geometry(const LocalMesh& mesh) {
     fv.diffusion_coefficient[f] = s.dot(s) / ds;
     fv.non_orthogonal[f] = non_orthogonal_part(s, d);
   }
+  find_wall_second_cells(fv);
   return fv;
 }
 

@@ -34,6 +34,18 @@ struct FvGeometry {
   std::vector<Real> diffusion_coefficient;
   /// k_f = S_f − Δ_f: the non-orthogonal part, treated explicitly.
   std::vector<Vec3> non_orthogonal;
+  /// Per boundary face b (boundary_index) of an orthogonal boundary cell:
+  /// the second cell N off the wall, across the owner's face opposite f,
+  /// for a one-sided second-order derivative at the face (wall_difference);
+  /// −1 where there is none. N's centroid lies on the line x_f + s d_f at
+  /// s = −wall_second_position (> 1; the owner is at s = −1). Orthogonal
+  /// means d_f along the face normal and N on the line, both to 1/1000 of
+  /// |d_f|: on sheared wall cells the second-order derivative left the
+  /// pressure first order next to the wall (mms-steady-skewed), which the
+  /// two-point difference does not.
+  std::vector<Index> wall_second_cell;
+  std::vector<Index> wall_second_face;  ///< the internal face between owner and N
+  std::vector<Real> wall_second_position;
   /// First boundary face of each patch and its size, as in the topology.
   std::vector<Patch> patches;
 

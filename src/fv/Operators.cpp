@@ -81,6 +81,42 @@ void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const Sc
   }
 }
 
+Real wall_difference(const FvGeometry& g, const ScalarField& phi, Index f) {
+  const Index b = g.boundary_index(f);
+  const Index o = g.owner[f];
+  const Real to_owner = phi.cells[o] - phi.boundary[b];
+  const Index second = g.wall_second_cell.empty() ? -1 : g.wall_second_cell[b];
+  if (second < 0)
+    return -to_owner;
+  // φ(s) = φ_b + c₁ s + c₂ s² through s = −1 and s = −σ; c₁ is d·∇φ.
+  const Real sigma = g.wall_second_position[b];
+  return (phi.cells[second] - phi.boundary[b] - sigma * sigma * to_owner) / (sigma * (sigma - 1.0));
+}
+
+void add_second_order_wall_flux(const FvGeometry& g, const std::vector<Real>& gamma,
+                                const ScalarField& phi, FaceMatrix& m) {
+  if (g.wall_second_cell.empty())
+    return;
+  for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
+    if (phi.bcs[p].kind != BcKind::fixed_value)
+      continue;
+    const Patch& patch = g.patches[p];
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index b = g.boundary_index(f);
+      if (g.wall_second_cell[b] < 0)
+        continue;
+      const Index o = g.owner[f], to_second = g.wall_second_face[b];
+      const Real c = gamma[f] * g.diffusion_coefficient[f];
+      const Real sigma = g.wall_second_position[b];
+      // −c c₁ = c [σ² φ_P − φ_N − (σ² − 1) φ_b] / (σ(σ − 1)), less the
+      // two-point c (φ_P − φ_b).
+      m.diagonal[o] += c * (sigma / (sigma - 1.0) - 1.0);
+      (g.owner[to_second] == o ? m.upper : m.lower)[to_second] -= c / (sigma * (sigma - 1.0));
+      m.source[o] += c * phi.boundary[b] / sigma;
+    }
+  }
+}
+
 void add_convection(const FvGeometry& g, const std::vector<Real>& flux, ConvectionScheme scheme,
                     const ScalarField& phi, const std::vector<Vec3>& grad, FaceMatrix& m) {
   const bool high_order = scheme != ConvectionScheme::upwind;

@@ -38,6 +38,29 @@ TimeScheme time_scheme_from_name(const std::string& name, const std::string& con
 void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const ScalarField& phi,
                    const std::vector<Vec3>& grad, FaceMatrix& m);
 
+/// d·∇φ at boundary face f (d = C_f − C_P, FvGeometry::delta) of a fixed
+/// value: the slope at the face of the quadratic along the face normal
+/// through φ_b, φ_P and the second cell's φ_N (FvGeometry::wall_second_cell).
+/// Exact for quadratics along the normal, where the two-point φ_b − φ_P is
+/// off by half the second derivative; that two-point difference where the
+/// face has no second cell.
+Real wall_difference(const FvGeometry& g, const ScalarField& phi, Index f);
+
+/// Makes the orthogonal part of add_diffusion's flux through fixed-value
+/// faces second order where the geometry has a second cell: takes off the
+/// two-point terms add_diffusion put in and adds −Γ D wall_difference
+/// implicitly, so the owner's diagonal grows to Γ D σ/(σ − 1) and its row
+/// couples to the second cell with −Γ D/(σ(σ − 1)), negative as a
+/// neighbour's coefficient is. Implicit, the wall shear follows the wall's
+/// and the fluid's velocities within one solve, as the two-point one does
+/// (moving bodies' corrector iterations need that). The two-point difference
+/// is first order in the face's gradient; in a wall cell that is an O(1)
+/// error in the momentum balance over one layer, which on stretched grids
+/// keeps the pressure's largest error below second order
+/// (mms-steady-stretched). Call after add_diffusion with the same Γ.
+void add_second_order_wall_flux(const FvGeometry& g, const std::vector<Real>& gamma,
+                                const ScalarField& phi, FaceMatrix& m);
+
 /// ∇·(F φ) with face volume fluxes `flux` (F_f = u_f·S_f, owner → neighbour,
 /// outward on boundaries). `grad` (owned and ghost cells, ghosts exchanged) is
 /// used by the second-order schemes; for high_resolution pass it limited

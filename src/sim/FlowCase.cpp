@@ -121,6 +121,8 @@ FlowCase read_flow_case(const CaseSection& root) {
     p.momentum_predictor = s->optional<bool>("momentum_predictor", p.momentum_predictor);
     p.consistent = s->optional<bool>("consistent", !p.steady);
     p.bounded_convection = s->optional<bool>("bounded_convection", p.bounded_convection);
+    p.second_order_wall_gradient =
+        s->optional<bool>("second_order_wall_gradient", p.second_order_wall_gradient);
     p.overset_mass_correction =
         s->optional<bool>("overset_mass_correction", p.overset_mass_correction);
     const Real default_u = p.steady ? 0.7 : 1.0;

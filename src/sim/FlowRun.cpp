@@ -462,6 +462,19 @@ Json run_flow(std::vector<ComponentGrid> grids, const FlowCase& flow, const Flow
   log.info("flow: " + std::string(flow.pimple.steady ? "steady SIMPLE" : "transient PIMPLE") +
            ", " + std::to_string(comm.sum(std::int64_t{local.topology.n_owned_cells})) +
            " cells, nu " + fixed(flow.fluid.kinematic_viscosity) + " m^2/s");
+  {
+    // Where the walls' shear is second order: users comparing grids should
+    // know which of their wall cells take the two-point difference.
+    const std::array<Index, 2> walls = solver.second_order_wall_faces();
+    const std::int64_t second = comm.sum(std::int64_t{walls[0]}),
+                       all = comm.sum(std::int64_t{walls[1]});
+    if (all > 0) {
+      log.info("flow: viscous flux second order at " + std::to_string(second) + " of " +
+               std::to_string(all) +
+               " fixed-velocity faces (the others: sheared wall cells, turbulent runs, or "
+               "solver.second_order_wall_gradient false)");
+    }
+  }
   PvdCollection series;
   const auto start = std::chrono::steady_clock::now();
   double time = 0;

@@ -92,6 +92,36 @@ class CavityTest(unittest.TestCase):
                                delta=1e-3 * one["final_residual_u"])
 
 
+class WallShearTest(unittest.TestCase):
+    """Which fixed-velocity faces take the second-order viscous flux
+    (solver.second_order_wall_gradient): the log says, so a user comparing
+    grids knows where the two-point difference is left."""
+
+    def faces(self, case, *overrides):
+        _, r = run_case_with_output(case, *overrides, "time.steps=2")
+        m = re.search(r"viscous flux second order at (\d+) of (\d+) fixed-velocity faces", r.stdout)
+        self.assertIsNotNone(m, r.stdout[-2000:])
+        return int(m.group(1)), int(m.group(2))
+
+    def test_orthogonal_walls_take_it_everywhere(self):
+        self.assertEqual(self.faces("verification/cavity-re100.yaml", COARSE), (128, 128))
+
+    def test_sheared_wall_cells_keep_the_two_point_difference(self):
+        second, faces = self.faces("verification/cavity-re100.yaml", COARSE,
+                                   "grids.cavity.generator.distortion=0.1")
+        self.assertEqual(faces, 128)
+        self.assertLess(second, faces / 2)
+
+    def test_it_can_be_turned_off(self):
+        self.assertEqual(self.faces("verification/cavity-re100.yaml", COARSE,
+                                    "solver.second_order_wall_gradient=false"), (0, 128))
+
+    def test_turbulent_runs_keep_the_two_point_difference(self):
+        second, faces = self.faces("verification/flat-plate-sst.yaml")
+        self.assertEqual(second, 0)
+        self.assertGreater(faces, 0)
+
+
 class TaylorGreenTest(unittest.TestCase):
     def test_bdf2_is_second_order_in_time(self):
         # 32² cells: the Rhie-Chow flux carries an O(h² dt) term that would

@@ -62,6 +62,11 @@ TEST(FvGeometryMotion, MovedZoneEqualsTheGeometryBuiltThere) {
     EXPECT_NEAR(moved.diffusion_coefficient[f], built.diffusion_coefficient[f],
                 1e-12 * built.diffusion_coefficient[f])
         << f;
+    if (f >= moved.n_internal_faces) {
+      const Index b = moved.boundary_index(f);
+      EXPECT_EQ(moved.wall_second_cell[b], built.wall_second_cell[b]) << f;
+      EXPECT_NEAR(moved.wall_second_position[b], built.wall_second_position[b], 1e-12) << f;
+    }
   }
   // The background did not move at all (bitwise).
   const FvGeometry still = make_fv_geometry(before.local);

@@ -201,6 +201,103 @@ TEST(Operators, FixedValueTakesItsChangeAlongTheFaceFromTheBoundaryData) {
   EXPECT_GT(std::abs(expected), 1e-3);
 }
 
+TEST(FvGeometry, WallSecondCellIsTheNextCellOffTheWall) {
+  // Stretched in x, two cells in y, one in z (a 2-D grid: no second cell
+  // across its thickness). Cells are numbered i fastest.
+  const std::vector<Real> xs = {0.0, 0.1, 0.25, 0.5, 1.0};
+  const FvGeometry g = make_fv_geometry(
+      test::one_rank_mesh(test::hex_box(xs, test::linspace(0, 1, 2), test::linspace(0, 1, 1))));
+  for (const Patch& patch : g.patches) {
+    for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
+      const Index b = g.boundary_index(f), p = g.owner[f];
+      const Index i = p % 4, j = p / 4;
+      if (patch.name == "z_min" || patch.name == "z_max") {
+        EXPECT_EQ(g.wall_second_cell[b], -1) << f;
+        continue;
+      }
+      Index expected = p;
+      if (patch.name == "x_min")
+        expected = p + 1;
+      else if (patch.name == "x_max")
+        expected = p - 1;
+      else
+        expected = (1 - j) * 4 + i;
+      ASSERT_EQ(g.wall_second_cell[b], expected) << patch.name << " " << f;
+      const Vec3 foot = g.face_centre[f] - g.wall_second_position[b] * g.delta[f];
+      EXPECT_NEAR((foot - g.cell_centre[expected]).norm(), 0.0, 1e-14) << f;
+    }
+  }
+  // At x = 0: the owner's centroid is 0.05 off the wall, the next one 0.175.
+  Index x_min = 0;
+  while (g.patches[x_min].name != "x_min")
+    ++x_min;
+  const Index b = g.boundary_index(g.patches[x_min].first_face);
+  EXPECT_NEAR(g.wall_second_position[b], 0.175 / 0.05, 1e-12);
+}
+
+TEST(Operators, WallDifferenceIsExactForQuadraticsAlongTheNormalOnStretchedGrids) {
+  const std::vector<Real> xs = {0.0, 0.05, 0.12, 0.22, 0.36, 0.56, 0.8, 1.0};
+  const FvGeometry g = make_fv_geometry(
+      test::one_rank_mesh(test::hex_box(xs, test::linspace(0, 1, 3), test::linspace(0, 1, 3))));
+  auto f = [](const Vec3& x) { return 1.0 + 2.0 * x.x() - 3.0 * x.x() * x.x(); };
+  const ScalarField phi = field_of(g, f, BcKind::fixed_value);
+  Real worst_two_point = 0;
+  for (const Patch& patch : g.patches) {
+    if (patch.name != "x_min" && patch.name != "x_max")
+      continue;
+    for (Index face = patch.first_face; face < patch.first_face + patch.n_faces; ++face) {
+      const Real slope = 2.0 - 6.0 * g.face_centre[face].x();
+      const Real exact = g.delta[face].x() * slope;
+      EXPECT_NEAR(wall_difference(g, phi, face), exact, 1e-12) << face;
+      const Real two_point = phi.boundary[g.boundary_index(face)] - phi.cells[g.owner[face]];
+      worst_two_point = std::max(worst_two_point, std::abs(two_point - exact));
+    }
+  }
+  EXPECT_GT(worst_two_point, 1e-3);  // half the second derivative: what it mends
+}
+
+TEST(FvGeometry, ShearedWallCellsHaveNoSecondCell) {
+  // The bent box's grid lines meet most of its walls at an angle: those
+  // faces keep the two-point difference.
+  const FvGeometry g = make_fv_geometry(bent_box());
+  Index sheared = 0;
+  for (Index f = g.n_internal_faces; f < g.n_faces; ++f) {
+    const Vec3 n = g.area[f] / g.area_magnitude[f];
+    const Vec3& d = g.delta[f];
+    const bool along_normal = (d - d.dot(n) * n).norm() <= 1e-3 * d.norm();
+    const Index b = g.boundary_index(f);
+    if (!along_normal) {
+      ++sheared;
+      EXPECT_EQ(g.wall_second_cell[b], -1) << f;
+    } else if (g.wall_second_cell[b] >= 0) {
+      const Vec3 foot = g.face_centre[f] - g.wall_second_position[b] * d;
+      EXPECT_LE((foot - g.cell_centre[g.wall_second_cell[b]]).norm(), 1e-3 * d.norm()) << f;
+    }
+  }
+  EXPECT_GT(sheared, 20);
+}
+
+TEST(Operators, SecondOrderWallFluxMakesTheLaplacianOfAQuadraticExactInWallCells) {
+  // As DiffusionOfQuadraticIsExactOnUniformGrid, now including the cells at
+  // the walls (and in the corners, with two or three walls each).
+  const FvGeometry g = make_fv_geometry(box(5, 6, 4));
+  auto f = [](const Vec3& x) { return x.x() * x.x() + 2 * x.y() * x.y(); };
+  const ScalarField phi = field_of(g, f, BcKind::fixed_value);
+  const std::vector<Real> gamma(g.n_faces, 1.0);
+  FaceMatrix two_point(g.n_owned_cells, g.n_internal_faces);
+  add_diffusion(g, gamma, phi, {}, two_point);
+  FaceMatrix second_order = two_point;
+  add_second_order_wall_flux(g, gamma, phi, second_order);
+  const auto r = residual(g, second_order, phi.cells);
+  const auto r0 = residual(g, two_point, phi.cells);
+  Real worst_two_point = 0;
+  for (Index c = 0; c < g.n_owned_cells; ++c) {
+    EXPECT_NEAR(-r[c] / g.volume[c], -6.0, 1e-9) << c;
+    worst_two_point = std::max(worst_two_point, std::abs(-r0[c] / g.volume[c] + 6.0));
+  }
+  EXPECT_GT(worst_two_point, 1.0);  // O(1) in the wall cells without it
+}
+
 TEST(FvGeometry, NonOrthogonalPartLiesInTheFace) {
   const Vec3 s(0.0, 2.0, 0.0), d(0.3, 0.5, -0.1);
   const Vec3 k = non_orthogonal_part(s, d);
