@@ -19,6 +19,20 @@
 # the default, 0.999, gives the figures above), converged in 1728
 # iterations: cD 5.5796, cL 0.01053, dp 0.11737 Pa, wake 0.08420 m, all four
 # inside; with 0.125: 5.5778, 0.01076, 0.11727, 0.08498 m.
+# With the walls' second-order viscous flux (2026-12-15, the default since;
+# solver.second_order_wall_gradient=false gives the two-point figures above):
+# cD 5.5911, cL 0.010462, dp 0.117625 Pa, wake 0.08425 m. cL is inside now;
+# cD is 0.0011 over 5.59 and dp 0.00003 over 0.1176. A grid study (this
+# grid, one with half its spacing everywhere: 586 x 110 background, O-grid
+# 320 around, first cell 0.00025 m, growth 1.04, 84 940 cells; one with
+# twice: 147 x 28, 80, 0.001 m, 1.16):
+#   second order: cD 5.6061, 5.5911, 5.5873 (differences in the ratio 4.0,
+#     second order; Richardson 5.5861); cL 0.013616, 0.010462, 0.010521;
+#     dp 0.117857, 0.117625, 0.117669; L/D 0.8253, 0.8425, 0.8414
+#   two-point: cD 5.5851, 5.5843, 5.5850; cL 0.012886, 0.010265, 0.010470;
+#     dp 0.117410, 0.117463, 0.117607; L/D 0.8243, 0.8421, 0.8413
+# so the two meet on the fine grid (cD within 0.04 %), where both have dp
+# just over the interval and the wake just under it.
 # Fast version: --set time.steps=50
 # summary.json: flow.cd, flow.cl, flow.delta_p, flow.recirculation_length
 name: schaefer-turek-2d1

@@ -12,6 +12,9 @@
 # Reference intervals (../shared/reference/schaefer_turek.json): cD_max
 # 3.22-3.24, cL_max 0.99-1.01, St 0.295-0.305, dp 2.46-2.50 Pa (rho = 1),
 # dp = p(0.15, 0.2) - p(0.25, 0.2) half a period after a lift maximum.
+# With the walls' second-order viscous flux (2026-12-15, the default since):
+# cD_max 3.2333, cL_max 0.9699, St 0.3018, dp 2.4702, cd_mean 3.2028 (30 min);
+# cL_max is still under 0.99.
 # Fast version (a few hundred steps, no statistics): --set time.steps=300
 # summary.json: flow.cd_max, flow.cl_max, flow.strouhal, flow.delta_p,
 # flow.cd_mean, flow.fringe_mass_balance

@@ -124,9 +124,12 @@ class WallShearTest(unittest.TestCase):
 
 class TaylorGreenTest(unittest.TestCase):
     def test_bdf2_is_second_order_in_time(self):
-        # 32² cells: the Rhie-Chow flux carries an O(h² dt) term that would
-        # mask the temporal order on a coarser grid (16² gives 1.1).
-        flow = run_case("verification/taylor-green.yaml", "grids.box.generator.cells=[32,32,1]")["flow"]
+        # The case's 64² cells (10 s): the Rhie-Chow flux carries an O(h² dt)
+        # term, through the momentum diagonal, that masks the temporal order
+        # on coarser grids. 16² gave 1.1; 32² gave 1.91 until the walls'
+        # second-order viscous flux enlarged the wall cells' diagonal, 1.67
+        # since (64²: 2.015, and 2.018 with the two-point wall flux).
+        flow = run_case("verification/taylor-green.yaml")["flow"]
         self.assertGreaterEqual(flow["observed_order_time"], 1.8)
 
 
