@@ -923,7 +923,7 @@ std::array<Index, 2> PimpleSolver::second_order_wall_faces() const {
     count[1] += patch.n_faces;
     for (Index f = patch.first_face; second_order_walls() && f < patch.first_face + patch.n_faces;
          ++f)
-      count[0] += g.wall_second_cell[g.boundary_index(f)] >= 0 ? 1 : 0;
+      count[0] += g.wall_second_face[g.boundary_index(f)] >= 0 ? 1 : 0;
   }
   return count;
 }

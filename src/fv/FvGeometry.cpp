@@ -21,26 +21,10 @@ constexpr Real opposite_face_cosine = -0.7;
 constexpr Real orthogonality_tolerance = 1e-3;
 constexpr Real min_second_position = 1.5;
 
-void find_wall_second_cells(FvGeometry& fv) {
+void find_wall_second_cells(FvGeometry& fv, const MeshTopology& t) {
   const Index n_boundary = fv.n_faces - fv.n_internal_faces;
-  fv.wall_second_cell.assign(n_boundary, -1);
   fv.wall_second_face.assign(n_boundary, -1);
   fv.wall_second_position.assign(n_boundary, 0.0);
-  // Internal faces of each owned cell, as a compressed list.
-  std::vector<Index> start(fv.n_owned_cells + 1, 0);
-  for (Index f = 0; f < fv.n_internal_faces; ++f) {
-    ++start[fv.owner[f] + 1];
-    if (fv.neighbour[f] < fv.n_owned_cells)
-      ++start[fv.neighbour[f] + 1];
-  }
-  for (Index c = 0; c < fv.n_owned_cells; ++c)
-    start[c + 1] += start[c];
-  std::vector<Index> faces(start.back()), fill(start.begin(), start.end() - 1);
-  for (Index f = 0; f < fv.n_internal_faces; ++f) {
-    faces[fill[fv.owner[f]]++] = f;
-    if (fv.neighbour[f] < fv.n_owned_cells)
-      faces[fill[fv.neighbour[f]]++] = f;
-  }
   for (Index f = fv.n_internal_faces; f < fv.n_faces; ++f) {
     const Index p = fv.owner[f];
     const Vec3 n = fv.area[f] / fv.area_magnitude[f];
@@ -50,8 +34,10 @@ void find_wall_second_cells(FvGeometry& fv) {
       continue;
     Index best = -1;
     Real best_cosine = opposite_face_cosine;
-    for (Index k = start[p]; k < start[p + 1]; ++k) {
-      const Index g = faces[k];
+    for (Index k = t.cell_face_offsets[p]; k < t.cell_face_offsets[p + 1]; ++k) {
+      const Index g = t.cell_faces[k];
+      if (g >= fv.n_internal_faces)
+        continue;
       // Outward from p.
       const Vec3 out = (fv.owner[g] == p ? 1.0 : -1.0) * fv.area[g] / fv.area_magnitude[g];
       const Real cosine = out.dot(n);
@@ -67,7 +53,6 @@ void find_wall_second_cells(FvGeometry& fv) {
     const Vec3 off_line = fv.face_centre[f] - position * d - fv.cell_centre[second];
     if (position < min_second_position || off_line.norm() > tolerance)
       continue;
-    fv.wall_second_cell[fv.boundary_index(f)] = second;
     fv.wall_second_face[fv.boundary_index(f)] = best;
     fv.wall_second_position[fv.boundary_index(f)] = position;
   }
@@ -116,7 +101,7 @@ FvGeometry make_fv_geometry(const LocalMesh& mesh) {
     fv.diffusion_coefficient[f] = s.dot(s) / ds;
     fv.non_orthogonal[f] = non_orthogonal_part(s, d);
   }
-  find_wall_second_cells(fv);
+  find_wall_second_cells(fv, t);
   return fv;
 }
 

@@ -35,22 +35,27 @@ struct FvGeometry {
   /// k_f = S_f − Δ_f: the non-orthogonal part, treated explicitly.
   std::vector<Vec3> non_orthogonal;
   /// Per boundary face b (boundary_index) of an orthogonal boundary cell:
-  /// the second cell N off the wall, across the owner's face opposite f,
-  /// for a one-sided second-order derivative at the face (wall_difference);
-  /// −1 where there is none. N's centroid lies on the line x_f + s d_f at
-  /// s = −wall_second_position (> 1; the owner is at s = −1). Orthogonal
-  /// means d_f along the face normal and N on the line, both to 1/1000 of
-  /// |d_f|: on sheared wall cells the second-order derivative left the
-  /// pressure first order next to the wall (mms-steady-skewed), which the
-  /// two-point difference does not.
-  std::vector<Index> wall_second_cell;
-  std::vector<Index> wall_second_face;  ///< the internal face between owner and N
+  /// the owner's internal face opposite f, across which lies the second cell
+  /// N off the wall (wall_second_cell), for a one-sided second-order
+  /// derivative at the face (wall_difference); −1 where there is none. N's centroid lies on the
+  /// line x_f + s d_f at s = −wall_second_position (> 1; the owner is at s = −1). Orthogonal means
+  /// d_f along the face normal and N on the line, both to 1/1000 of |d_f|: on sheared wall cells
+  /// the second-order derivative left the pressure first order next to the wall
+  /// (mms-steady-skewed), which the two-point difference does not.
+  std::vector<Index> wall_second_face;
   std::vector<Real> wall_second_position;
   /// First boundary face of each patch and its size, as in the topology.
   std::vector<Patch> patches;
 
   /// Boundary face index b ∈ [0, n_faces − n_internal_faces) of face f.
   Index boundary_index(Index f) const { return f - n_internal_faces; }
+  /// The second cell N off boundary face b (across wall_second_face), or −1.
+  Index wall_second_cell(Index b) const {
+    const Index g = wall_second_face.empty() ? -1 : wall_second_face[b];
+    if (g < 0)
+      return -1;
+    return owner[g] == owner[n_internal_faces + b] ? neighbour[g] : owner[g];
+  }
 };
 
 /// k = S − d (S·S)/(d·S) of a face of area vector S whose centroid-to-centroid

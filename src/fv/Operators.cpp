@@ -85,7 +85,7 @@ Real wall_difference(const FvGeometry& g, const ScalarField& phi, Index f) {
   const Index b = g.boundary_index(f);
   const Index o = g.owner[f];
   const Real to_owner = phi.cells[o] - phi.boundary[b];
-  const Index second = g.wall_second_cell.empty() ? -1 : g.wall_second_cell[b];
+  const Index second = g.wall_second_cell(b);
   if (second < 0)
     return -to_owner;
   // φ(s) = φ_b + c₁ s + c₂ s² through s = −1 and s = −σ; c₁ is d·∇φ.
@@ -95,7 +95,7 @@ Real wall_difference(const FvGeometry& g, const ScalarField& phi, Index f) {
 
 void add_second_order_wall_flux(const FvGeometry& g, const std::vector<Real>& gamma,
                                 const ScalarField& phi, FaceMatrix& m) {
-  if (g.wall_second_cell.empty())
+  if (g.wall_second_face.empty())
     return;
   for (Index p = 0; p < static_cast<Index>(g.patches.size()); ++p) {
     if (phi.bcs[p].kind != BcKind::fixed_value)
@@ -103,7 +103,7 @@ void add_second_order_wall_flux(const FvGeometry& g, const std::vector<Real>& ga
     const Patch& patch = g.patches[p];
     for (Index f = patch.first_face; f < patch.first_face + patch.n_faces; ++f) {
       const Index b = g.boundary_index(f);
-      if (g.wall_second_cell[b] < 0)
+      if (g.wall_second_face[b] < 0)
         continue;
       const Index o = g.owner[f], to_second = g.wall_second_face[b];
       const Real c = gamma[f] * g.diffusion_coefficient[f];

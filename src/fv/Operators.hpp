@@ -40,7 +40,7 @@ void add_diffusion(const FvGeometry& g, const std::vector<Real>& gamma, const Sc
 
 /// d·∇φ at boundary face f (d = C_f − C_P, FvGeometry::delta) of a fixed
 /// value: the slope at the face of the quadratic along the face normal
-/// through φ_b, φ_P and the second cell's φ_N (FvGeometry::wall_second_cell).
+/// through φ_b, φ_P and the second cell's φ_N (FvGeometry::wall_second_face).
 /// Exact for quadratics along the normal, where the two-point φ_b − φ_P is
 /// off by half the second derivative; that two-point difference where the
 /// face has no second cell.

@@ -64,7 +64,7 @@ TEST(FvGeometryMotion, MovedZoneEqualsTheGeometryBuiltThere) {
         << f;
     if (f >= moved.n_internal_faces) {
       const Index b = moved.boundary_index(f);
-      EXPECT_EQ(moved.wall_second_cell[b], built.wall_second_cell[b]) << f;
+      EXPECT_EQ(moved.wall_second_cell(b), built.wall_second_cell(b)) << f;
       EXPECT_NEAR(moved.wall_second_position[b], built.wall_second_position[b], 1e-12) << f;
     }
   }

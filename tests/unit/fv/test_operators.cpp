@@ -212,7 +212,7 @@ TEST(FvGeometry, WallSecondCellIsTheNextCellOffTheWall) {
       const Index b = g.boundary_index(f), p = g.owner[f];
       const Index i = p % 4, j = p / 4;
       if (patch.name == "z_min" || patch.name == "z_max") {
-        EXPECT_EQ(g.wall_second_cell[b], -1) << f;
+        EXPECT_EQ(g.wall_second_cell(b), -1) << f;
         continue;
       }
       Index expected = p;
@@ -222,7 +222,7 @@ TEST(FvGeometry, WallSecondCellIsTheNextCellOffTheWall) {
         expected = p - 1;
       else
         expected = (1 - j) * 4 + i;
-      ASSERT_EQ(g.wall_second_cell[b], expected) << patch.name << " " << f;
+      ASSERT_EQ(g.wall_second_cell(b), expected) << patch.name << " " << f;
       const Vec3 foot = g.face_centre[f] - g.wall_second_position[b] * g.delta[f];
       EXPECT_NEAR((foot - g.cell_centre[expected]).norm(), 0.0, 1e-14) << f;
     }
@@ -268,10 +268,10 @@ TEST(FvGeometry, ShearedWallCellsHaveNoSecondCell) {
     const Index b = g.boundary_index(f);
     if (!along_normal) {
       ++sheared;
-      EXPECT_EQ(g.wall_second_cell[b], -1) << f;
-    } else if (g.wall_second_cell[b] >= 0) {
+      EXPECT_EQ(g.wall_second_cell(b), -1) << f;
+    } else if (g.wall_second_cell(b) >= 0) {
       const Vec3 foot = g.face_centre[f] - g.wall_second_position[b] * d;
-      EXPECT_LE((foot - g.cell_centre[g.wall_second_cell[b]]).norm(), 1e-3 * d.norm()) << f;
+      EXPECT_LE((foot - g.cell_centre[g.wall_second_cell(b)]).norm(), 1e-3 * d.norm()) << f;
     }
   }
   EXPECT_GT(sheared, 20);
